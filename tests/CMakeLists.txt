@@ -36,3 +36,8 @@ add_test(NAME cli.tutorialDictionaries
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/tutorialDictionaries.sh $<TARGET_FILE_DIR:dictCheck> ${PROJECT_SOURCE_DIR})
 
 add_test(NAME cli.runFunctions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/runFunctions.sh ${PROJECT_SOURCE_DIR})
+
+# Restart bit-identity, SIGINT/SIGTERM/writeNow stops and repeated SIGKILLs (issue #7).
+add_test(NAME cli.restartAndStop
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/restartAndStop.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR} 6)
+set_tests_properties(cli.restartAndStop PROPERTIES TIMEOUT 600)

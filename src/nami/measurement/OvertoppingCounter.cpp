@@ -31,6 +31,23 @@ long OvertoppingCounter::countVanished(const std::vector<std::int64_t>& ids,
     return added;
 }
 
+std::vector<std::int64_t> OvertoppingCounter::countedIds() const {
+    std::vector<std::int64_t> ids;
+    for (std::size_t id = 0; id < counted_.size(); ++id)
+        if (counted_[id]) ids.push_back(std::int64_t(id));
+    return ids;
+}
+
+void OvertoppingCounter::restore(const std::vector<std::int64_t>& ids, double volume) {
+    counted_.clear();
+    for (const std::int64_t id : ids)
+        if (std::size_t(id) >= counted_.size()) counted_.resize(std::size_t(id) + 1, 0);
+    for (const std::int64_t id : ids)
+        counted_[std::size_t(id)] = 1;
+    count_ = long(ids.size());
+    volume_ = volume; // the exact sum as accumulated, not re-summed in another order
+}
+
 double meanDischarge(const std::vector<double>& t, const std::vector<double>& v, double t0,
                      double t1) {
     if (t.size() < 2 || t1 <= t0) return std::numeric_limits<double>::quiet_NaN();

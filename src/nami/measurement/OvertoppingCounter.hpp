@@ -28,6 +28,9 @@ public:
     double volume() const { return volume_; } // cumulative [m^3 per m of wall]
     long count() const { return count_; }
     double xLine() const { return xLine_; }
+    // Restart support: the ids counted so far, and the state rebuilt from them.
+    std::vector<std::int64_t> countedIds() const;
+    void restore(const std::vector<std::int64_t>& ids, double volume);
 
 private:
     double xLine_, rho0_;

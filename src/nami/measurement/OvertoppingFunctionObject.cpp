@@ -9,6 +9,7 @@
 #include "nami/io/TableFile.hpp"
 #include "nami/measurement/OvertoppingCounter.hpp"
 #include "nami/solver/FunctionObject.hpp"
+#include "nami/solver/RestartState.hpp"
 #include "nami/solver/Simulation.hpp"
 
 #include <cmath>
@@ -59,6 +60,29 @@ public:
             from_, std::min(to_, time), q, 1e3 * q, 1e4 * q, counter_.count(), counter_.volume());
         table_.comment(line);
         std::printf("Overtopping '%s': %s\n", name().c_str(), line);
+    }
+
+    std::string stateEntries() const override {
+        std::string s = "volume " + exactNumber(counter_.volume()) + ";\ncounted (";
+        for (const std::int64_t id : counter_.countedIds())
+            s += " " + std::to_string(id);
+        s += " );\ntimes (";
+        for (const double t : t_)
+            s += " " + exactNumber(t);
+        s += " );\nvolumes (";
+        for (const double v : v_)
+            s += " " + exactNumber(v);
+        return s + " );\n";
+    }
+    void restoreState(const Dictionary& d) override {
+        d.checkKeywords({"volume", "counted", "times", "volumes"});
+        std::vector<std::int64_t> ids;
+        for (const double id : d.get<std::vector<double>>("counted"))
+            ids.push_back(std::int64_t(id));
+        counter_.restore(ids, d.getNonNegative("volume"));
+        t_ = d.get<std::vector<double>>("times");
+        v_ = d.get<std::vector<double>>("volumes");
+        if (t_.size() != v_.size()) d.fail("volumes", "must have as many entries as 'times'");
     }
 
 private:

@@ -47,7 +47,8 @@ int CellList::cellOf(double px, double pz) const {
 }
 
 void NeighbourList::build(const std::vector<double>& x, const std::vector<double>& z,
-                          const std::vector<int>& type, double radius) {
+                          const std::vector<int>& type, double radius,
+                          const std::vector<std::int64_t>* ids) {
     const int n = int(x.size());
     cells_.build(x, z, radius);
     start_.assign(n + 1, 0);
@@ -86,6 +87,9 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
     for (int i = 0; i < n; ++i) {
         int k = start_[i];
         visit(i, [&](int j) { list_[k++] = j; });
+        if (ids)
+            std::sort(list_.begin() + start_[i], list_.begin() + start_[i + 1],
+                      [&](int a, int b) { return (*ids)[a] < (*ids)[b]; });
     }
 }
 

@@ -2,6 +2,7 @@
 // CellList: particles binned into square cells of side >= the kernel radius, so every
 // neighbour of a particle lies in its own or the 8 surrounding cells.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace nami {
@@ -26,10 +27,14 @@ private:
 
 // NeighbourList: for each particle, the particles within 'radius' (compressed rows).
 // Pairs between two non-fluid particles are left out: no physics needs them.
+// With 'ids', each particle's neighbours are ordered by id: every sum over neighbours is
+// then taken in the same order whatever the particles' order in memory and whenever the
+// list was built, so results do not depend on sorting, threads or restarts (bit for bit).
 class NeighbourList {
 public:
     void build(const std::vector<double>& x, const std::vector<double>& z,
-               const std::vector<int>& type, double radius);
+               const std::vector<int>& type, double radius,
+               const std::vector<std::int64_t>* ids = nullptr);
     // Neighbours of i: list()[start()[i] .. start()[i+1]).
     const std::vector<int>& start() const { return start_; }
     const std::vector<int>& list() const { return list_; }

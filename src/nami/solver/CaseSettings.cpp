@@ -31,12 +31,13 @@ CaseDictionaries readCaseDictionaries(const std::string& caseDir) {
 
 ControlSettings readControlSettings(const Dictionary& d) {
     d.checkKeywords({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT",
-                     "adjustTimeStep", "maxCourant", "maxDeltaT", "writeInterval", "logInterval",
+                     "adjustTimeStep", "maxCourant", "maxDeltaT", "minDeltaT", "writeInterval", "logInterval",
                      "functions"});
     ControlSettings c;
     c.startFrom = d.getChoiceOrDefault("startFrom", {"startTime", "latestTime"}, "startTime");
     c.startTime = d.getNonNegativeOrDefault("startTime", 0.0);
-    d.getChoiceOrDefault("stopAt", {"endTime"}, "endTime");
+    // writeNow, noWriteNow and nextWrite are edited in while the run goes on (StopRequests).
+    c.stopAt = d.getChoiceOrDefault("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
     c.endTime = d.getPositive("endTime");
     if (c.endTime <= c.startTime) d.fail("endTime", "must be after startTime");
     c.adjustTimeStep = d.getOrDefault<bool>("adjustTimeStep", true);
@@ -48,6 +49,7 @@ ControlSettings readControlSettings(const Dictionary& d) {
     if (c.maxCourant > 1)
         d.fail("maxCourant", "must be <= 1 (acoustic Courant number; 0.2 is usual)");
     c.maxDeltaT = d.getPositiveOrDefault("maxDeltaT", 1e300);
+    c.minDeltaT = d.getPositiveOrDefault("minDeltaT", 0.0);
     c.writeInterval = d.getPositive("writeInterval");
     c.logInterval = d.getPositiveOrDefault("logInterval", c.writeInterval / 10);
     if (d.found("functions") && !d.isDict("functions"))

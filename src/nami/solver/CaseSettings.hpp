@@ -17,10 +17,12 @@ namespace nami {
 
 struct ControlSettings {
     std::string startFrom = "startTime"; // startTime | latestTime
+    std::string stopAt = "endTime";      // the others act when edited in during a run
     double startTime = 0, endTime = 0;
     double deltaT = 0; // fixed step, or the first step when adjustTimeStep
     bool adjustTimeStep = true;
     double maxCourant = 0.2, maxDeltaT = 1e300;
+    double minDeltaT = 0; // a step below this is a collapse; 0: 1/1000 of the acoustic step
     double writeInterval = 0;
     double logInterval = 0; // progress lines and energy rows; default writeInterval/10
 };

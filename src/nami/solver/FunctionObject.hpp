@@ -36,6 +36,11 @@ public:
     virtual void execute(Simulation& sim, double time) = 0;
     // Called once after the last step (summaries such as a mean discharge).
     virtual void finish(double /*time*/) {}
+    // Restart support: "keyword value;" lines describing what the object has accumulated
+    // (written to <T>/uniform/time), and their restoration on a restart. Stateless objects
+    // keep these defaults.
+    virtual std::string stateEntries() const { return ""; }
+    virtual void restoreState(const Dictionary& /*state*/) {}
 
 private:
     std::string name_;

@@ -1,6 +1,7 @@
 #include "nami/solver/Simulation.hpp"
 
 #include <cmath>
+#include <unordered_map>
 #include <sstream>
 
 namespace nami {
@@ -18,7 +19,15 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     restX_.assign(n, 0);
     initialFluid_ = pa_.count(ParticleType::Fluid);
     skin_ = 0.1 * kernelRadius(kernel_);
-    interact(true, false); // accelerations of the initial state, for the first time step
+    // A fluid particle this far outside every wall particle has gone through a wall.
+    const double margin = 2 * kernelRadius(kernel_);
+    double x0 = 1e300, x1 = -1e300, z0 = 1e300;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!pa_.isFluid(i))
+            x0 = std::min(x0, pa_.x[i]), x1 = std::max(x1, pa_.x[i]), z0 = std::min(z0, pa_.z[i]);
+    if (x1 >= x0) domainX0_ = x0 - margin, domainX1_ = x1 + margin, domainZ0_ = z0 - margin;
+    refreshNeighbours(true); // sorted as a restart from this state would sort it
+    interact(true, false);   // accelerations of the initial state, for the first time step
 }
 
 // One pass: neighbours at the current positions, pressures, then forces and/or density rate.
@@ -36,7 +45,7 @@ void Simulation::refreshNeighbours(bool allowSort) {
         if (4 * maxMove2 < skin_ * skin_) return;
     }
     if (allowSort) sortByCell();
-    nl_.build(pa_.x, pa_.z, pa_.type, kernelRadius(kernel_) + skin_);
+    nl_.build(pa_.x, pa_.z, pa_.type, kernelRadius(kernel_) + skin_, &pa_.id);
     xBuild_ = pa_.x;
     zBuild_ = pa_.z;
     listValid_ = true;
@@ -125,14 +134,23 @@ void Simulation::densityRate() {
                kernel_);
 }
 
-void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion) {
+void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference,
+                           double referenceTime) {
     paddle_ = std::move(motion);
     paddleIndex_.clear();
     const double X = paddle_ ? paddle_->displacement(time_) : 0;
+    std::unordered_map<std::int64_t, double> restById;
+    if (reference && paddle_) {
+        const double X0 = paddle_->displacement(referenceTime);
+        for (std::size_t j = 0; j < reference->size(); ++j)
+            if (reference->type[j] == int(ParticleType::Paddle))
+                restById[reference->id[j]] = reference->x[j] - X0;
+    }
     for (std::size_t i = 0; i < pa_.size(); ++i)
         if (pa_.type[i] == int(ParticleType::Paddle)) {
             paddleIndex_.push_back(int(i));
-            restX_[i] = pa_.x[i] - X;
+            const auto it = restById.find(pa_.id[i]);
+            restX_[i] = it != restById.end() ? it->second : pa_.x[i] - X;
         }
     wallAx_.assign(paddle_ ? pa_.size() : 0, 0.0);
     wallAz_.clear();
@@ -305,16 +323,37 @@ std::string Simulation::checkState() const {
                             std::isfinite(pa_.vx[i]) && std::isfinite(pa_.vz[i]) &&
                             std::isfinite(pa_.rho[i]);
         const double ratio = pa_.rho[i] / rho0;
-        if (finite && ratio > 0.7 && ratio < 1.3) continue;
+        const bool inside =
+            pa_.x[i] >= domainX0_ && pa_.x[i] <= domainX1_ && pa_.z[i] >= domainZ0_;
+        if (finite && ratio > 0.7 && ratio < 1.3 && inside) continue;
         std::ostringstream s;
-        s << (finite ? "density out of the plausible band 0.7-1.3 rho0 (rho/rho0 = " +
-                           std::to_string(ratio) + ")"
-                     : std::string("non-finite position, velocity or density"))
-          << " at particle id " << pa_.id[i] << ", position (" << pa_.x[i] << ", " << pa_.z[i]
-          << ")";
+        if (!finite)
+            s << "non-finite position, velocity or density";
+        else if (!inside)
+            s << "a fluid particle escaped the domain through a wall (walls span x " << domainX0_
+              << " to " << domainX1_ << " m, z from " << domainZ0_ << " m, with a margin of 2 "
+              << "kernel radii)";
+        else
+            s << "density out of the plausible band 0.7-1.3 rho0 (rho/rho0 = " << ratio << ")";
+        s << " at particle id " << pa_.id[i] << ", position (" << pa_.x[i] << ", " << pa_.z[i]
+          << "), velocity (" << pa_.vx[i] << ", " << pa_.vz[i] << ")";
         return s.str();
     }
     return "";
+}
+
+std::string Simulation::describeMostAccelerated() const {
+    std::size_t best = pa_.size();
+    double a2 = -1;
+    for (std::size_t i = 0; i < pa_.size() && i < ax_.size(); ++i)
+        if (pa_.isFluid(i) && ax_[i] * ax_[i] + az_[i] * az_[i] > a2)
+            a2 = ax_[i] * ax_[i] + az_[i] * az_[i], best = i;
+    if (best == pa_.size()) return "no fluid particle";
+    std::ostringstream s;
+    s << "particle id " << pa_.id[best] << " at (" << pa_.x[best] << ", " << pa_.z[best]
+      << ") has acceleration " << std::sqrt(a2) << " m/s2 and speed "
+      << std::hypot(pa_.vx[best], pa_.vz[best]) << " m/s";
+    return s.str();
 }
 
 } // namespace nami

@@ -38,7 +38,10 @@ public:
     void setTime(double t) { time_ = t; }
     // A moving piston wavemaker for the Paddle particles; their rest positions are taken
     // as the current ones minus X(time()).
-    void setPaddle(std::shared_ptr<const PaddleMotion> motion);
+    // On a restart, 'reference' (the particles at 'referenceTime', normally 0/) gives the
+    // rest positions by id, so the paddle moves exactly as in the uninterrupted run.
+    void setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference = nullptr,
+                   double referenceTime = 0);
     void setDamping(const DampingZone& zone) { damping_ = zone; }
 
     // Takes the particles with remove[i] != 0 out of the computation (water that has
@@ -55,6 +58,16 @@ public:
     }
 
     void step(double dt);
+    // Called when the state is written: the verlet integrator restarts its sequence with an
+    // Euler step, as a run restarted from the written state must (it has no v^{n-1}).
+    // (Neighbour sums are taken in id order, so the list's age and the particles' order in
+    // memory do not change results: restarts are bit-identical.)
+    void markRestartPoint() { verletCount_ = 0; }
+    // Largest fluid acceleration of the last force pass (it limits the next step).
+    double maxAcceleration() const { return maxAcc_; }
+    void setMaxAcceleration(double a) { maxAcc_ = a; }
+    // The fluid particle with the largest acceleration: id, position, speed, for messages.
+    std::string describeMostAccelerated() const;
     // The largest stable step for the current state (acoustic and force criteria).
     double stableTimeStep() const;
 
@@ -65,7 +78,9 @@ public:
     double maxSpeed() const;
     EnergyBudget energy() const;
 
-    // "" when the state is sound; otherwise what is wrong, where (id, position).
+    // "" when the state is sound; otherwise what is wrong, where (id, position): a
+    // non-finite value, a density outside 0.7-1.3 rho0, or a fluid particle outside the
+    // walls' bounding box (it has gone through a wall).
     std::string checkState() const;
 
 private:
@@ -81,6 +96,7 @@ private:
     std::vector<double> wallAx_, wallAz_;            // accelerations of moving walls (empty: fixed)
     std::vector<double> x0_, z0_, vx0_, vz0_, rho0_; // start-of-step copies (two-stage schemes)
     double maxAcc_ = 0;
+    double domainX0_ = -1e300, domainX1_ = 1e300, domainZ0_ = -1e300; // walls' box + margin
     double time_ = 0;
     std::shared_ptr<const PaddleMotion> paddle_;
     std::vector<int> paddleIndex_;

@@ -9,8 +9,12 @@
 #include "nami/io/TableFile.hpp"
 #include "nami/solver/CaseSettings.hpp"
 #include "nami/solver/FunctionObject.hpp"
+#include "nami/solver/RestartState.hpp"
+#include "nami/solver/StopRequests.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -24,9 +28,14 @@ namespace {
 
 // Scheduled times t0 + k * interval, compared with a tolerance so round-off in the
 // accumulated time never skips or doubles one.
+// The schedule is anchored at the case's startTime, also on a restart, so a restarted run
+// writes at exactly the times the uninterrupted one does.
 struct Schedule {
     double start, interval;
     long next = 1;
+    Schedule(double anchor, double every, double now) : start(anchor), interval(every) {
+        advance(now);
+    }
     double nextTime() const { return start + double(next) * interval; }
     bool due(double t) const { return t >= nextTime() - 1e-9 * std::max(1.0, std::fabs(t)); }
     void advance(double t) {
@@ -35,11 +44,52 @@ struct Schedule {
     }
 };
 
-void writeTime(const std::string& caseDir, const Simulation& sim, double t, long step) {
-    const std::string dir = caseDir + "/" + timeName(t);
+// A complete time folder: the restart state first, then the particles (a folder counts
+// as written once particles.vtu is there), then the ParaView index. Each file atomically.
+// Particles are written in id order: the same state gives the same file, whatever their
+// order in memory.
+void writeTime(const std::string& caseDir, const Particles& particles, const RestartState& state) {
+    const std::string dir = caseDir + "/" + timeName(state.time);
     std::filesystem::create_directories(dir);
-    writeParticlesVtu(dir + "/particles.vtu", sim.particles(), {t, step});
+    writeRestartState(dir, state);
+    std::vector<std::size_t> byId(particles.size());
+    std::iota(byId.begin(), byId.end(), std::size_t(0));
+    std::sort(byId.begin(), byId.end(),
+              [&](std::size_t a, std::size_t b) { return particles.id[a] < particles.id[b]; });
+    Particles sorted = particles;
+    sorted.permute(byId);
+    writeParticlesVtu(dir + "/particles.vtu", sorted, {state.time, state.step});
     writePvdIndex(caseDir);
+}
+
+RestartState captureState(const Simulation& sim, long step,
+                          const std::vector<std::unique_ptr<FunctionObject>>& functions) {
+    RestartState s;
+    s.time = sim.time();
+    s.step = step;
+    s.maxAcceleration = sim.maxAcceleration();
+    const Simulation::Ledger l = sim.ledger();
+    s.initialFluid = l.initial, s.overtopped = l.overtopped, s.removedOther = l.removedOther;
+    for (const auto& f : functions) {
+        const std::string entries = f->stateEntries();
+        if (entries.empty()) continue;
+        s.functionObjects += "    " + f->name() + "\n    {\n";
+        std::size_t from = 0;
+        while (from < entries.size()) { // indent each line
+            const std::size_t to = entries.find('\n', from);
+            s.functionObjects += "        " + entries.substr(from, to - from) + "\n";
+            from = to == std::string::npos ? entries.size() : to + 1;
+        }
+        s.functionObjects += "    }\n";
+    }
+    return s;
+}
+
+std::string clockString(double seconds) {
+    const long s = long(seconds + 0.5);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+    return buf;
 }
 
 std::string nowString() {
@@ -52,7 +102,7 @@ std::string nowString() {
 // constant/waveProperties (optional): the piston wavemaker and the absorbing zone.
 // Returns the header lines describing them.
 std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, double depth,
-                                const ControlSettings& ctl) {
+                                const ControlSettings& ctl, const Particles* reference) {
     const std::string rel = "constant/waveProperties";
     if (!std::filesystem::exists(caseDir + "/" + rel)) return "";
     auto dict = readDictionary(caseDir + "/" + rel, rel);
@@ -80,7 +130,7 @@ std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, dou
                                  "supports only " +
                                  std::to_string(std::max(room, 0.0)) +
                                  " m: raise paddleTravel in the tank of constant/geometryDict");
-        sim.setPaddle(motion);
+        sim.setPaddle(motion, reference, ctl.startTime);
         text += "Wavemaker : " + motion->describe() + "\n";
     } else if (dict->found("wavemaker")) {
         dict->fail("wavemaker", "expects a sub-dictionary { type regular|timeSeries; ... }");
@@ -99,30 +149,49 @@ std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, dou
 
 } // namespace
 
-RunSummary runCase(const std::string& caseDir) {
+RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     CaseDictionaries dicts = readCaseDictionaries(caseDir);
-    const ControlSettings ctl = readControlSettings(*dicts.controlDict);
+    ControlSettings ctl = readControlSettings(*dicts.controlDict);
+    const bool quiet = opt.verbosity == Verbosity::Quiet;
+    const bool verbose = opt.verbosity == Verbosity::Verbose;
 
-    // Initial state: 0/ (or the newest time folder for startFrom latestTime).
-    const std::string initialPath = caseDir + "/" + timeName(ctl.startTime) + "/particles.vtu";
-    std::string startPath = initialPath;
+    // Initial state: 0/ (or the newest complete time folder for startFrom latestTime).
+    const std::string initialDir = caseDir + "/" + timeName(ctl.startTime);
+    const std::string initialPath = initialDir + "/particles.vtu";
+    std::string startDir = initialDir;
     if (ctl.startFrom == "latestTime") {
         auto times = listTimeDirectories(caseDir, "particles.vtu");
-        if (!times.empty()) startPath = caseDir + "/" + times.back().name + "/particles.vtu";
+        if (!times.empty() && times.back().time > ctl.startTime + 1e-9)
+            startDir = caseDir + "/" + times.back().name;
     }
+    const bool restart = startDir != initialDir;
+    const std::string startPath = startDir + "/particles.vtu";
     if (!std::filesystem::exists(startPath))
         throw InputError(startPath + ": initial particle file not found (run particleGen first)");
     ParticleFileInfo info;
     Particles particles = readParticlesVtu(startPath, &info);
     if (particles.count(ParticleType::Fluid) == 0)
         throw InputError(startPath + ": holds no fluid particles");
+    RestartState saved;
+    const bool haveState = restart && readRestartState(startDir, saved);
+    if (haveState && (saved.step != info.step || saved.time != info.time))
+        throw InputError(startDir + "/uniform/time: time " + exactNumber(saved.time) + ", step " +
+                         std::to_string(saved.step) + " do not match particles.vtu's " +
+                         exactNumber(info.time) + ", " + std::to_string(info.step) +
+                         ": the folder was not written by one run; remove it to restart from "
+                         "the one before");
+    if (restart && !haveState)
+        std::fprintf(stderr,
+                     "Warning: %s has no uniform/time: the ledger and the function objects' "
+                     "counts start afresh at t = %g s\n",
+                     startDir.c_str(), info.time);
 
-    // The sound speed derives from the initial water depth, also on a restart.
-    const Particles& initial = particles;
+    // The sound speed derives from the initial water depth, also on a restart; the paddle's
+    // rest positions come from the initial state too.
     Particles initialFromZero;
-    if (startPath != initialPath && std::filesystem::exists(initialPath))
+    if (restart && std::filesystem::exists(initialPath))
         initialFromZero = readParticlesVtu(initialPath);
-    const Particles& ref = initialFromZero.size() ? initialFromZero : initial;
+    const Particles& ref = initialFromZero.size() ? initialFromZero : particles;
 
     FluidProperties fluid;
     {
@@ -138,70 +207,166 @@ RunSummary runCase(const std::string& caseDir) {
     s.scheme = readSchemeSettings(*dicts.sphSchemes, s.dx);
     s.courant = ctl.maxCourant;
 
-    const double t0 = startPath == initialPath ? ctl.startTime : info.time;
-    long step = startPath == initialPath ? 0 : info.step;
+    const double t0 = restart ? info.time : ctl.startTime;
+    long step = restart ? info.step : 0;
+    const double depth = waterDepth(ref, s.dx);
+    const Particles* paddleReference = initialFromZero.size() ? &initialFromZero : nullptr;
 
-    const double depth = waterDepth(ref, s.dx); // before 'particles' moves into the simulation
     Simulation sim(s, std::move(particles));
     sim.setTime(t0);
-    const std::string wavemakerText = setUpWaveBoundaries(caseDir, sim, depth, ctl);
+    if (haveState) {
+        sim.setMaxAcceleration(saved.maxAcceleration);
+        sim.setLedgerHistory(saved.initialFluid, saved.overtopped);
+    }
+    const std::string wavemakerText = setUpWaveBoundaries(caseDir, sim, depth, ctl, paddleReference);
 
     FunctionObjectContext ctx{caseDir, t0, s.dx, fluid.rho0, s.scheme.h, s.scheme.kernel};
     auto functions = makeFunctionObjects(dicts.controlDict->findDict("functions"), ctx);
+    for (auto& f : functions)
+        if (const Dictionary* st = haveState ? saved.functionObjectState(f->name()) : nullptr)
+            f->restoreState(*st);
+    const double minDeltaT = ctl.minDeltaT > 0 ? ctl.minDeltaT
+                                               : 1e-3 * ctl.maxCourant * s.scheme.h / fluid.c0;
 
     const std::size_t nFluid = sim.particles().count(ParticleType::Fluid);
     std::size_t nAll = sim.particles().size();
-    std::printf("NamiSPH %s  waveSPH\n", version().c_str());
-    std::printf("Case      : %s\nDate      : %s\nThreads   : %d\n", caseDir.c_str(),
-                nowString().c_str(), omp_get_max_threads());
-    std::printf("Particles : %zu (%zu fluid, %zu wall), dx %g m\n", nAll, nFluid, nAll - nFluid,
-                s.dx);
-    std::printf("Fluid     : rho0 %g, c0 %g m/s, gamma %g, g (%g %g)\n", fluid.rho0, fluid.c0,
-                fluid.gamma, fluid.g.x, fluid.g.z);
-    std::printf("Scheme    : %s\n", s.scheme.describe().c_str());
-    char stepping[128];
-    if (ctl.adjustTimeStep)
-        std::snprintf(stepping, sizeof stepping, "adjustable step (maxCourant %g)", ctl.maxCourant);
-    else
-        std::snprintf(stepping, sizeof stepping, "fixed deltaT %g s", ctl.deltaT);
-    if (!wavemakerText.empty()) std::printf("%s", wavemakerText.c_str());
-    std::printf("Time      : %g -> %g s, %s, writeInterval %g s\n\n", t0, ctl.endTime, stepping,
-                ctl.writeInterval);
-    std::fflush(stdout);
+    if (!quiet) {
+        std::printf("NamiSPH %s  waveSPH\n", version().c_str());
+        std::printf("Case      : %s\nDate      : %s\nThreads   : %d\n", caseDir.c_str(),
+                    nowString().c_str(), omp_get_max_threads());
+        std::printf("Particles : %zu (%zu fluid, %zu wall), dx %g m\n", nAll, nFluid,
+                    nAll - nFluid, s.dx);
+        std::printf("Fluid     : rho0 %g, c0 %g m/s, gamma %g, g (%g %g)\n", fluid.rho0, fluid.c0,
+                    fluid.gamma, fluid.g.x, fluid.g.z);
+        std::printf("Scheme    : %s\n", s.scheme.describe().c_str());
+        char stepping[160];
+        if (ctl.adjustTimeStep)
+            std::snprintf(stepping, sizeof stepping,
+                          "adjustable step (maxCourant %g, force factor %g, minDeltaT %.3g s)",
+                          ctl.maxCourant, s.forceFactor, minDeltaT);
+        else
+            std::snprintf(stepping, sizeof stepping, "fixed deltaT %g s", ctl.deltaT);
+        if (!wavemakerText.empty()) std::printf("%s", wavemakerText.c_str());
+        std::printf("Time      : %g -> %g s, %s, writeInterval %g s\n", t0, ctl.endTime, stepping,
+                    ctl.writeInterval);
+        if (restart)
+            std::printf("Restart   : from %s (step %ld)%s\n", startDir.c_str(), step,
+                        haveState ? "" : ", without uniform/time");
+        std::printf("Functions :");
+        for (const auto& f : functions)
+            std::printf(" %s", f->name().c_str());
+        std::printf("%s\n\n", functions.empty() ? " none" : "");
+        std::fflush(stdout);
+    }
 
     TableFile energy(postProcessingPath(caseDir, "energy", t0, "energy.dat"));
     energy.comment("Energy budget per unit width [J/m] of the fluid: kinetic, potential (m g z), "
                    "internal (Tait equation of state), total");
     energy.comment("time\tstep\tdt\tparticles\tmaxSpeed\tkinetic\tpotential\tinternal\ttotal");
 
+    // A restarted run has already measured at t0: the earlier run's files hold that row.
     std::vector<Schedule> foSchedule;
     for (auto& f : functions) {
-        foSchedule.push_back({t0, f->interval()});
-        f->execute(sim, t0);
+        foSchedule.emplace_back(ctl.startTime, f->interval(), t0);
+        if (!restart) f->execute(sim, t0);
     }
-    Schedule writes{t0, ctl.writeInterval}, logs{t0, ctl.logInterval};
+    Schedule writes(ctl.startTime, ctl.writeInterval, t0), logs(ctl.startTime, ctl.logInterval, t0);
     double t = t0, dt = ctl.deltaT;
     auto logEnergy = [&](double time, double stepDt) {
         const EnergyBudget e = sim.energy();
         energy.row({time, double(step), stepDt, double(sim.particles().count(ParticleType::Fluid)),
                     sim.maxSpeed(), e.kinetic, e.potential, e.internal, e.total()});
     };
-    logEnergy(t, 0);
+    if (!restart) logEnergy(t, 0);
+    // Fixed steps: t = anchor + (step - anchorStep) deltaT, anchored as the first run was.
+    double anchorTime = t0;
+    long anchorStep = step;
+    if (!ctl.adjustTimeStep &&
+        std::fabs(ctl.startTime + double(step) * ctl.deltaT - t0) < 1e-9 * std::max(1.0, t0))
+        anchorTime = ctl.startTime, anchorStep = 0;
 
     Particles lastGood = sim.particles();
-    double lastGoodTime = t;
-    long lastGoodStep = step;
+    RestartState lastGoodState = captureState(sim, step, functions);
+    double lastWritten = restart ? t0 : -1e300;
+    auto writeNow = [&] {
+        const RestartState st = captureState(sim, step, functions);
+        writeTime(caseDir, sim.particles(), st);
+        sim.markRestartPoint();
+        lastWritten = t;
+        const Simulation::Ledger l = sim.ledger();
+        if (!quiet)
+            std::printf("Write %s/ (ledger: %zu fluid in the domain + %zu overtopped + %zu "
+                        "removed otherwise = %zu)\n",
+                        timeName(t).c_str(), l.inDomain, l.overtopped, l.removedOther, l.initial);
+    };
+    auto failUnstable = [&](const std::string& what) {
+        writeTime(caseDir, lastGood, lastGoodState);
+        char msg[1024];
+        std::snprintf(msg, sizeof msg,
+                      "unstable at t = %.6g s (step %ld, dt %.3g s): %s. Last good state "
+                      "(t = %.6g s) written to %s/. Try a smaller maxCourant or deltaT, "
+                      "densityDiffusion { delta 0.1; } or artificialViscosity in "
+                      "system/sphSchemes.",
+                      t, step, dt, what.c_str(), lastGoodState.time,
+                      timeName(lastGoodState.time).c_str());
+        throw std::runtime_error(msg);
+    };
+
+    installStopSignalHandlers();
+    ControlDictWatcher watcher(caseDir + "/system/controlDict");
+    std::string stopAt = "endTime";
+    if (ctl.stopAt != "endTime")
+        std::fprintf(stderr,
+                     "Warning: system/controlDict has 'stopAt %s;' at the start: ignored (it acts "
+                     "when edited in while the run goes on); running to endTime %g s\n",
+                     ctl.stopAt.c_str(), ctl.endTime);
+    bool stopAfterWrite = false;
+    RunSummary r;
+
     const auto wall0 = std::chrono::steady_clock::now();
-    long steps0 = step;
+    const long steps0 = step;
     bool warnedFixedDt = false;
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    };
 
     while (t < ctl.endTime - 1e-12) {
+        // Stop requests, before the next step so what is written is a consistent state.
+        if ((step - steps0) % 10 == 0 && watcher.poll(stopAt, ctl.endTime)) {
+            if (!quiet)
+                std::printf("system/controlDict changed: stopAt %s, endTime %g\n", stopAt.c_str(),
+                            ctl.endTime);
+            if (stopAt == "nextWrite") stopAfterWrite = true;
+            if (stopAt == "endTime" && ctl.endTime <= t) break;
+        }
+        if (const int sig = pendingStopSignal()) {
+            std::fprintf(stderr, "Signal %d received: writing t = %g s and stopping\n", sig, t);
+            if (lastWritten != t) writeNow();
+            r.stopSignal = sig, r.stoppedEarly = true;
+            break;
+        }
+        if (stopAt == "writeNow" || stopAt == "noWriteNow") {
+            if (stopAt == "writeNow" && lastWritten != t) writeNow();
+            if (!quiet) std::printf("Stopped at t = %g s on request (stopAt %s)\n", t, stopAt.c_str());
+            r.stoppedEarly = true;
+            break;
+        }
+
         const double stable = sim.stableTimeStep();
         if (ctl.adjustTimeStep) {
+            if (stable < minDeltaT)
+                failUnstable("the time step collapsed to " + std::to_string(stable) +
+                             " s (minDeltaT " + std::to_string(minDeltaT) +
+                             " s): " + sim.describeMostAccelerated());
             dt = std::min(stable, ctl.maxDeltaT);
-            if (step == steps0 && ctl.deltaT > 0) dt = std::min(dt, ctl.deltaT);
-            // Land exactly on write times and on endTime.
-            const double target = std::min(writes.nextTime(), ctl.endTime);
+            if (step == 0 && ctl.deltaT > 0) dt = std::min(dt, ctl.deltaT);
+            // Land exactly on write times and on endTime; an endTime on the write schedule
+            // is taken as the schedule's value of it, so a run that ends there stops at the
+            // very time an uninterrupted run passes through (and a restart from it matches).
+            const double nextWrite = writes.nextTime();
+            const double target =
+                nextWrite <= ctl.endTime + 1e-9 * std::max(1.0, ctl.endTime) ? nextWrite
+                                                                             : ctl.endTime;
             if (t + dt > target - 1e-12)
                 dt = target - t;
             else if (t + 1.5 * dt > target)
@@ -218,46 +383,44 @@ RunSummary runCase(const std::string& caseDir) {
         }
         sim.step(dt);
         ++step;
-        t = ctl.adjustTimeStep ? t + dt : t0 + double(step - steps0) * ctl.deltaT;
+        t = ctl.adjustTimeStep ? t + dt : anchorTime + double(step - anchorStep) * ctl.deltaT;
         if (!ctl.adjustTimeStep && t > ctl.endTime) t = ctl.endTime;
         sim.setTime(t); // the loop's time is the reference (no drift from summing dt)
 
         const std::string bad = sim.checkState();
-        if (!bad.empty()) {
-            const std::string dir = caseDir + "/" + timeName(lastGoodTime);
-            std::filesystem::create_directories(dir);
-            writeParticlesVtu(dir + "/particles.vtu", lastGood, {lastGoodTime, lastGoodStep});
-            writePvdIndex(caseDir);
-            char msg[512];
-            std::snprintf(msg, sizeof msg,
-                          "unstable at t = %.6g s (step %ld, dt %.3g s): %s. Last good state "
-                          "(t = %.6g s) written to %s/. Try a smaller maxCourant or deltaT, "
-                          "densityDiffusion { delta 0.1; } or artificialViscosity in "
-                          "system/sphSchemes.",
-                          t, step, dt, bad.c_str(), lastGoodTime, timeName(lastGoodTime).c_str());
-            throw std::runtime_error(msg);
-        }
-        if (step % 100 == 0) {
-            lastGood = sim.particles();
-            lastGoodTime = t, lastGoodStep = step;
-        }
+        if (!bad.empty()) failUnstable(bad);
         for (std::size_t k = 0; k < functions.size(); ++k)
             if (foSchedule[k].due(t)) {
                 functions[k]->execute(sim, t);
                 foSchedule[k].advance(t);
             }
+        if (step % 100 == 0) {
+            lastGood = sim.particles();
+            lastGoodState = captureState(sim, step, functions);
+        }
         nAll = sim.particles().size(); // overtopped water may have left
         if (logs.due(t) || t >= ctl.endTime - 1e-12) {
             logs.advance(t);
             logEnergy(t, dt);
-            const double wall =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-            const double ps = wall > 0 ? double(step - steps0) * double(nAll) / wall : 0;
-            std::printf("Time = %-10.6g step %-8ld dt %-9.3g vmax %-8.3g E %-12.6g  %5.1f%%  "
-                        "%.3g particle-steps/s  elapsed %.1f s\n",
-                        t, step, dt, sim.maxSpeed(), sim.energy().total(),
-                        100 * (t - t0) / (ctl.endTime - t0), ps, wall);
-            std::fflush(stdout);
+            if (!quiet) {
+                const double wall = elapsed();
+                const double steps = double(step - steps0);
+                const double done = (t - t0) / (ctl.endTime - t0);
+                const double left = done > 0 ? wall * (1 - done) / done : 0;
+                std::printf("Time = %-9.5g / %g s (%5.1f%%)  step %-7ld dt %-8.3g vmax %-7.3g "
+                            "| %6.0f steps/s %8.3g particle-steps/s  elapsed %s  left %s\n",
+                            t, ctl.endTime, 100 * done, step, dt, sim.maxSpeed(),
+                            wall > 0 ? steps / wall : 0, wall > 0 ? steps * double(nAll) / wall : 0,
+                            clockString(wall).c_str(), clockString(left).c_str());
+                if (verbose) {
+                    const EnergyBudget e = sim.energy();
+                    std::printf("    energy: kinetic %.6g potential %.6g internal %.6g total "
+                                "%.6g J/m; %s\n",
+                                e.kinetic, e.potential, e.internal, e.total(),
+                                sim.describeMostAccelerated().c_str());
+                }
+                std::fflush(stdout);
+            }
         }
         const Simulation::Ledger ledger = sim.ledger();
         if (!ledger.balanced()) {
@@ -271,30 +434,31 @@ RunSummary runCase(const std::string& caseDir) {
         }
         if (writes.due(t) || t >= ctl.endTime - 1e-12) {
             writes.advance(t);
-            writeTime(caseDir, sim, t, step);
-            if (ledger.overtopped > 0)
-                std::printf("Ledger at t = %g s: %zu fluid in the domain + %zu overtopped + %zu "
-                            "removed otherwise = %zu\n",
-                            t, ledger.inDomain, ledger.overtopped, ledger.removedOther,
-                            ledger.initial);
+            writeNow();
+            if (stopAfterWrite) {
+                if (!quiet) std::printf("Stopped at t = %g s on request (stopAt nextWrite)\n", t);
+                r.stoppedEarly = true;
+                break;
+            }
         }
     }
+    if (!r.stoppedEarly && lastWritten != t) writeNow(); // endTime lowered below the last write
     for (auto& f : functions)
         f->finish(t);
     const Simulation::Ledger ledger = sim.ledger();
     std::printf("Ledger: %zu fluid particles at the start = %zu in the domain + %zu overtopped + "
                 "%zu removed otherwise\n",
                 ledger.initial, ledger.inDomain, ledger.overtopped, ledger.removedOther);
-    RunSummary r;
     r.steps = step - steps0;
     r.endTime = t;
-    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    r.wallSeconds = elapsed();
     r.particles = nAll;
     r.fluidParticles = nFluid;
     std::printf(
         "\nEnd: %ld steps, %.2f s wall, %.3g particle-steps/s, %.3g ms/step, %zu particles\n",
         r.steps, r.wallSeconds, r.steps * double(nAll) / std::max(r.wallSeconds, 1e-9),
         1e3 * r.wallSeconds / std::max<long>(r.steps, 1), nAll);
+    std::fflush(stdout);
     return r;
 }
 

@@ -1,0 +1,125 @@
+#!/usr/bin/env bash
+# Restart and crash safety (issue #7), on a coarse dam break that also overtops a control
+# line (so the overtopping counter's state and the removal of counted water are exercised):
+#   1. stop at an endTime on the write schedule, restart with startFrom latestTime;
+#   2. SIGINT and SIGTERM during the run: exit 130/143 after writing a complete time folder;
+#   3. 'stopAt writeNow;' edited into the controlDict: exit 0 after writing;
+#   4. SIGKILL at random moments, repeated, each time restarted from the latest time;
+# each time the run then goes on to endTime, and every time folder written after the stop
+# (particles.vtu and uniform/time) must be byte-identical to an uninterrupted run's, the
+# function-object tables (merged across restart folders) identical row for row, and the
+# particle ledger exact.
+set -u
+bin=$(cd "$1" && pwd); top=$(cd "$2" && pwd); kills="${3:-6}"
+export PATH="$bin:$PATH" OMP_NUM_THREADS=2
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+pass=0; fail=0
+ok() { pass=$((pass+1)); }
+bad() { echo "FAIL $*"; fail=$((fail+1)); }
+
+# The case: the damBreak tutorial at dx 0.025, 0.5 s, writing every 0.05 s, with an
+# overtopping line at x = 2 m and collection beyond 2.5 m.
+base="$work/base"
+cp -r "$top/tutorials/damBreak" "$base"
+sed -i 's/^dx .*/dx          0.025;/' "$base/constant/geometryDict"
+sed -i 's/^endTime .*/endTime         0.5;/; s/^writeInterval .*/writeInterval   0.05;/' "$base/system/controlDict"
+sed -i '/^functions$/{n;s/^{$/{\n    overtopping { type overtopping; interval 0.01; line 2.0; collectBeyond 2.5; }/}' "$base/system/controlDict"
+(cd "$base" && particleGen > log.particleGen 2>&1) || { echo "FAIL particleGen"; exit 1; }
+
+ref="$work/reference"
+cp -r "$base" "$ref"
+(cd "$ref" && waveSPH > log 2>&1) || { cat "$ref/log"; echo "FAIL reference run"; exit 1; }
+grep -q "overtopped" "$ref/log" || bad "reference run has no overtopping"
+refLedger=$(grep '^Ledger:' "$ref/log")
+case "$refLedger" in *"+ 0 removed otherwise"*) ok ;; *) bad "reference ledger: $refLedger" ;; esac
+
+# Rows of postProcessing/<fo>/*/<file>, each folder's rows up to the next folder's start.
+merged() {
+    local dir="$1" fo="$2" file="$3" starts s next
+    starts=$(ls "$dir/postProcessing/$fo" | sort -g)
+    set -- $starts
+    while [ $# -gt 0 ]; do
+        s="$1"; shift; next="${1:-1e300}"
+        awk -v n="$next" '!/^#/ && $1 <= n + 1e-9' "$dir/postProcessing/$fo/$s/$file"
+    done
+}
+
+# Compares a run with the reference: time folders after 'from', tables, ledger.
+compare() {
+    local run="$1" from="$2" what="$3" t n=0 diffs=0
+    for t in $(ls "$ref" | grep -E '^[0-9.]+$' | sort -g); do
+        awk -v a="$t" -v b="$from" 'BEGIN{exit !(a > b + 1e-9)}' || continue
+        n=$((n+1))
+        cmp -s "$ref/$t/particles.vtu" "$run/$t/particles.vtu" || { diffs=$((diffs+1)); echo "  $what: $t/particles.vtu differs"; }
+        cmp -s "$ref/$t/uniform/time" "$run/$t/uniform/time" || { diffs=$((diffs+1)); echo "  $what: $t/uniform/time differs"; }
+    done
+    [ "$n" -gt 0 ] && [ "$diffs" -eq 0 ] && ok || bad "$what: $diffs of $n time folders after t = $from differ from the uninterrupted run"
+    local fo file
+    for fo in overtopping front energy; do
+        file=$(ls "$ref/postProcessing/$fo/0")
+        if cmp -s <(merged "$ref" "$fo" "$file") <(merged "$run" "$fo" "$file"); then ok
+        else bad "$what: postProcessing/$fo/*/$file rows differ from the uninterrupted run"; fi
+    done
+    [ "$(grep '^Ledger:' "$run/log" | tail -1)" = "$refLedger" ] && ok || bad "$what: ledger '$(grep '^Ledger:' "$run/log" | tail -1)'"
+}
+
+restartToEnd() { # run dir: restart from the latest time until the run reaches endTime
+    sed -i 's/^startFrom .*/startFrom       latestTime;/; s/^stopAt .*//' "$1/system/controlDict"
+    (cd "$1" && waveSPH >> log 2>&1)
+}
+
+complete() { # a time folder at the stop: both files there, the particle file readable
+    [ -s "$1/particles.vtu" ] && [ -s "$1/uniform/time" ] && grep -q "^index" "$1/uniform/time"
+}
+
+# 1. Stop at an endTime on the schedule, restart.
+run="$work/endTime"; cp -r "$base" "$run"
+sed -i 's/^endTime .*/endTime         0.25;/' "$run/system/controlDict"
+(cd "$run" && waveSPH > log 2>&1) || bad "first half"
+sed -i 's/^endTime .*/endTime         0.5;/' "$run/system/controlDict"
+restartToEnd "$run" || bad "restart from 0.25"
+compare "$run" 0.25 "restart at endTime 0.25"
+
+# 2. Signals: stop mid-run, complete folder, exit code; then restart.
+for sig in INT TERM; do
+    run="$work/sig$sig"; cp -r "$base" "$run"
+    (cd "$run" && exec waveSPH > log 2>&1) & pid=$!
+    sleep 0.8; kill -$sig $pid; wait $pid; rc=$?
+    want=$([ $sig = INT ] && echo 130 || echo 143)
+    [ "$rc" = "$want" ] && ok || bad "SIG$sig: exit code $rc, want $want"
+    last=$(ls "$run" | grep -E '^[0-9.]+$' | sort -g | tail -1)
+    grep -q "Signal" "$run/log" && complete "$run/$last" && ok || bad "SIG$sig: no complete time folder written at the stop ($last)"
+    restartToEnd "$run" || bad "SIG$sig: restart"
+    compare "$run" "$last" "SIG$sig at t = $last"
+done
+
+# 3. stopAt writeNow edited in.
+run="$work/writeNow"; cp -r "$base" "$run"
+(cd "$run" && exec waveSPH > log 2>&1) & pid=$!
+sleep 0.8; sed -i 's/^stopAt .*/stopAt          writeNow;/' "$run/system/controlDict"
+grep -q '^stopAt' "$run/system/controlDict" || sed -i 's/^endTime /stopAt          writeNow;\nendTime /' "$run/system/controlDict"
+wait $pid; rc=$?
+last=$(ls "$run" | grep -E '^[0-9.]+$' | sort -g | tail -1)
+[ "$rc" = 0 ] && grep -q "Stopped at t = .* (stopAt writeNow)" "$run/log" && complete "$run/$last" && ok \
+    || bad "writeNow: exit $rc, log: $(tail -2 "$run/log")"
+awk -v a="$last" 'BEGIN{exit !(a < 0.5)}' && ok || bad "writeNow: the run was not stopped early (last time $last)"
+restartToEnd "$run" || bad "writeNow: restart"
+compare "$run" "$last" "writeNow at t = $last"
+
+# 4. SIGKILL at random moments, restart after each.
+run="$work/kill"; cp -r "$base" "$run"; : > "$run/log"
+killed=0; first=1
+for k in $(seq 1 "$kills"); do
+    [ -n "$first" ] || sed -i 's/^startFrom .*/startFrom       latestTime;/' "$run/system/controlDict"
+    first=
+    (cd "$run" && exec waveSPH >> log 2>&1) & pid=$!
+    sleep "$(awk -v s=$RANDOM 'BEGIN{printf "%.2f", 0.15 + (s % 100) / 100 * 0.6}')"
+    if kill -KILL $pid 2>/dev/null; then killed=$((killed+1)); fi
+    wait $pid 2>/dev/null
+done
+restartToEnd "$run" || bad "restart after SIGKILL"
+echo "  SIGKILL: $killed kills, restarts from $(grep -c '^Restart' "$run/log") time folders"
+compare "$run" 0 "after $killed SIGKILLs"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
