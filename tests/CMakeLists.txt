@@ -41,3 +41,7 @@ add_test(NAME cli.runFunctions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/runFuncti
 add_test(NAME cli.restartAndStop
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/restartAndStop.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR} 6)
 set_tests_properties(cli.restartAndStop PROPERTIES TIMEOUT 600)
+
+# The broken-case corpus: one bad input per failure class, message + exit code (issue #7).
+add_test(NAME cli.brokenCases
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/brokenCases.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})

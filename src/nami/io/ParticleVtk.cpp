@@ -108,7 +108,12 @@ Particles readParticlesVtu(const std::string& path, ParticleFileInfo* info) {
     if (!reader->CanReadFile(path.c_str()))
         throw InputError(path + ": not a VTK XML unstructured grid (.vtu) file");
     reader->SetFileName(path.c_str());
+    // A damaged file is reported once, by us, with its name; VTK's own multi-line log of
+    // the parse error would bury that message.
+    const int display = vtkObject::GetGlobalWarningDisplay();
+    vtkObject::GlobalWarningDisplayOff();
     reader->Update();
+    vtkObject::SetGlobalWarningDisplay(display);
     vtkUnstructuredGrid* grid = reader->GetOutput();
     if (!grid || !grid->GetPoints())
         throw InputError(path + ": no points could be read (truncated or damaged file?)");

@@ -7,11 +7,15 @@
 
 namespace nami {
 
-TableFile::TableFile(const std::string& path) : path_(path) {
-    const auto parent = std::filesystem::path(path).parent_path();
+TableFile::TableFile(const std::string& path) : path_(path) {}
+
+void TableFile::open() {
+    const auto parent = std::filesystem::path(path_).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
-    file_ = std::fopen(path.c_str(), "w");
-    if (!file_) throw std::runtime_error("cannot open '" + path + "' for writing");
+    file_ = std::fopen(path_.c_str(), "w");
+    if (!file_) throw std::runtime_error("cannot open '" + path_ + "' for writing");
+    std::fputs(pending_.c_str(), file_);
+    pending_.clear();
 }
 
 TableFile::~TableFile() {
@@ -19,13 +23,18 @@ TableFile::~TableFile() {
 }
 
 void TableFile::comment(const std::string& line) {
-    std::fprintf(file_, "# %s\n", line.c_str());
+    const std::string text = "# " + line + "\n";
+    if (!file_) {
+        pending_ += text;
+        return;
+    }
+    std::fputs(text.c_str(), file_);
     std::fflush(file_);
 }
 
 void TableFile::row(const std::vector<double>& values) {
-    std::fputs(formatRow(values).c_str(), file_);
-    std::fputc('\n', file_);
+    if (!file_) open();
+    std::fputs((formatRow(values) + "\n").c_str(), file_);
     std::fflush(file_);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Tables of results (postProcessing/<name>/<startTime>/<file>.dat, or stdout):
-// "# " header lines, then whitespace-separated rows. Flushed row by row so a crash
-// loses at most the row being written.
+// "# " header lines, then whitespace-separated rows. Flushed row by row (one write per
+// row) so a crash loses at most the row being written. The file is created at the first
+// row, not before: a run that fails its input checks leaves no file behind or truncated.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -10,7 +11,7 @@ namespace nami {
 
 class TableFile {
 public:
-    // Creates parent folders; truncates an existing file.
+    // The file (and its folders) is created, truncating an older one, at the first row.
     explicit TableFile(const std::string& path);
     ~TableFile();
     TableFile(const TableFile&) = delete;
@@ -22,7 +23,9 @@ public:
 
 private:
     std::string path_;
-    std::FILE* file_;
+    std::FILE* file_ = nullptr;
+    std::string pending_; // header lines written before the file is opened
+    void open();
 };
 
 // "%.10g"-style formatting used in every table, so post utilities reproduce it exactly.

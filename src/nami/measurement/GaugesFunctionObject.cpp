@@ -18,6 +18,9 @@ public:
           gauges_(readGaugeSettings(d, ctx.dx, {"type", "interval"}), makeKernel(ctx.kernel, ctx.h),
                   ctx.rho0),
           table_(postProcessingPath(ctx.caseDir, name, ctx.startTime, "surfaceElevation.dat")) {
+        const Dictionary& list = d.subDict("gauges");
+        for (const auto& g : gauges_.settings().gauges)
+            ctx.requireInsideTank(list, g.name, g.x, "gauge '" + g.name + "'");
         writeGaugeHeader(table_, gauges_.settings());
     }
     void execute(Simulation& sim, double time) override {

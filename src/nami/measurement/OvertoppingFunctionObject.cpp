@@ -26,6 +26,7 @@ public:
           counter_(d.get<double>("line"), ctx.rho0),
           table_(postProcessingPath(ctx.caseDir, name, ctx.startTime, "overtopping.dat")) {
         d.checkKeywords({"type", "interval", "line", "collectBeyond", "averageFrom", "averageTo"});
+        ctx.requireInsideTank(d, "line", counter_.xLine(), "the control line");
         collect_ = d.getOrDefault<double>("collectBeyond", counter_.xLine());
         if (collect_ < counter_.xLine())
             d.fail("collectBeyond", "must not be seaward of the control line");

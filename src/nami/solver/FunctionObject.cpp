@@ -1,5 +1,6 @@
 #include "nami/solver/FunctionObject.hpp"
 
+#include <cstdio>
 #include <map>
 
 namespace nami {
@@ -21,6 +22,15 @@ std::vector<std::string> functionObjectTypes() {
     for (const auto& kv : registry())
         t.push_back(kv.first);
     return t;
+}
+
+void FunctionObjectContext::requireInsideTank(const Dictionary& d, const std::string& keyword,
+                                              double x, const std::string& what) const {
+    if (x >= tankXMin && x <= tankXMax) return;
+    char msg[256];
+    std::snprintf(msg, sizeof msg, "puts %s at x = %g m, outside the tank (its walls span x = %g to %g m)",
+                  what.c_str(), x, tankXMin, tankXMax);
+    d.fail(keyword, msg);
 }
 
 const Dictionary* findFunctionObject(const Dictionary& controlDict, const std::string& type,

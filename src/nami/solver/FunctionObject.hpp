@@ -22,6 +22,11 @@ struct FunctionObjectContext {
     double rho0 = 1000;
     double h = 0;
     std::string kernel;
+    // The x range the tank's walls span (their particles); measurements must lie inside.
+    double tankXMin = -1e300, tankXMax = 1e300;
+    // Fails on 'keyword' of 'd' if x is outside the tank's walls.
+    void requireInsideTank(const Dictionary& d, const std::string& keyword, double x,
+                           const std::string& what) const;
 };
 
 class FunctionObject {

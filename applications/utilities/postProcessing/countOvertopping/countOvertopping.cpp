@@ -58,6 +58,12 @@ int main(int argc, char** argv) {
                                    "object in system/controlDict");
         if (cl.has("from")) from = cl.get<double>("from");
         if (cl.has("to")) to = cl.get<double>("to");
+        if (from >= to) {
+            char msg[160];
+            std::snprintf(msg, sizeof msg, "countOvertopping: -from %g is not before -to %g", from,
+                          to);
+            throw nami::InputError(msg);
+        }
 
         const auto times = nami::selectTimes(nami::listTimeDirectories(dir, "particles.vtu"),
                                              cl.get<std::string>("time"));
