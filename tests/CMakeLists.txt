@@ -45,3 +45,7 @@ set_tests_properties(cli.restartAndStop PROPERTIES TIMEOUT 600)
 # The broken-case corpus: one bad input per failure class, message + exit code (issue #7).
 add_test(NAME cli.brokenCases
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/brokenCases.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
+
+# Blow-up, escape through a wall and time-step collapse stop the run cleanly (issue #7).
+add_test(NAME cli.instabilityStops
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/instabilityStops.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})

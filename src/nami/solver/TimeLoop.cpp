@@ -307,16 +307,22 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
                         "removed otherwise = %zu)\n",
                         timeName(t).c_str(), l.inDomain, l.overtopped, l.removedOther, l.initial);
     };
-    auto failUnstable = [&](const std::string& what) {
-        writeTime(caseDir, lastGood, lastGoodState);
-        char msg[1024];
+    const std::string stabilise = "a smaller maxCourant or deltaT, densityDiffusion { delta "
+                                  "0.1; } or artificialViscosity in system/sphSchemes";
+    auto failUnstable = [&](const std::string& what, const std::string& hint) {
+        // The start state is on disk already: never rewrite the case's initial folder.
+        const bool atStart = lastGoodState.step == (restart ? info.step : 0);
+        if (!atStart) writeTime(caseDir, lastGood, lastGoodState);
+        char msg[1400];
         std::snprintf(msg, sizeof msg,
                       "unstable at t = %.6g s (step %ld, dt %.3g s): %s. Last good state "
-                      "(t = %.6g s) written to %s/. Try a smaller maxCourant or deltaT, "
-                      "densityDiffusion { delta 0.1; } or artificialViscosity in "
-                      "system/sphSchemes.",
+                      "(t = %.6g s) %s %s/. %s",
                       t, step, dt, what.c_str(), lastGoodState.time,
-                      timeName(lastGoodState.time).c_str());
+                      atStart ? "is the start state in" : "written to",
+                      (atStart ? startDir.substr(caseDir.size() + 1)
+                               : timeName(lastGoodState.time))
+                          .c_str(),
+                      hint.c_str());
         throw std::runtime_error(msg);
     };
 
@@ -364,8 +370,11 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
         if (ctl.adjustTimeStep) {
             if (stable < minDeltaT)
                 failUnstable("the time step collapsed to " + std::to_string(stable) +
-                             " s (minDeltaT " + std::to_string(minDeltaT) +
-                             " s): " + sim.describeMostAccelerated());
+                                 " s (minDeltaT " + std::to_string(minDeltaT) +
+                                 " s): " + sim.describeMostAccelerated(),
+                             "Something is violent there (an impact, particles squeezed "
+                             "against a wall): try " + stabilise + "; or lower minDeltaT in "
+                             "system/controlDict if such steps are expected.");
             dt = std::min(stable, ctl.maxDeltaT);
             if (step == 0 && ctl.deltaT > 0) dt = std::min(dt, ctl.deltaT);
             // Land exactly on write times and on endTime; an endTime on the write schedule
@@ -396,7 +405,13 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
         sim.setTime(t); // the loop's time is the reference (no drift from summing dt)
 
         const std::string bad = sim.checkState();
-        if (!bad.empty()) failUnstable(bad);
+        if (!bad.empty())
+            failUnstable(bad, bad.find("escaped") != std::string::npos
+                                  ? "Look for a gap in the walls of constant/geometryDict (an "
+                                    "open end needs an overtopping function object to collect "
+                                    "the water); if it was pushed through one, try " +
+                                        stabilise + "."
+                                  : "Try " + stabilise + ".");
         for (std::size_t k = 0; k < functions.size(); ++k)
             if (foSchedule[k].due(t)) {
                 functions[k]->execute(sim, t);

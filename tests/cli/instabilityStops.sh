@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# A run that goes bad stops with a message saying what, where (particle id, position,
+# time) and what to try, writes the last good state as a complete time folder, exits 1,
+# and no file it wrote holds a NaN (issue #7). Three ways to go bad on a coarse still tank:
+# a fixed step 10x the stable one (blow-up), a tank without its right wall (water escapes
+# the domain), and a minimum step above the stable one (time-step collapse).
+set -u
+bin=$(cd "$1" && pwd); top=$(cd "$2" && pwd)
+export PATH="$bin:$PATH"
+work=$(mktemp -d); trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
+pass=0; fail=0
+ok() { pass=$((pass+1)); }
+bad() { echo "FAIL $*"; fail=$((fail+1)); }
+
+noNaN() { # every table and particle file of the case is finite
+    ! grep -rqiE '(^|[[:space:]])-?(nan|inf)' "$1/postProcessing" && /usr/bin/python3 - "$1" <<'PY'
+import glob, sys, meshio, numpy as np
+bad = [f for f in glob.glob(sys.argv[1] + "/[0-9]*/particles.vtu")
+       if not (np.isfinite(meshio.read(f).points).all() and
+               all(np.isfinite(v).all() for v in meshio.read(f).point_data.values()))]
+sys.exit(1 if bad else 0)
+PY
+}
+
+attempt() { # name edit expected-fragment
+    local dir="$work/$1"
+    cp -r "$top/tutorials/stillWater" "$dir"
+    sed -i 's/^dx .*/dx          0.05;/' "$dir/constant/geometryDict"
+    (cd "$dir" && eval "$2" && particleGen > log.particleGen 2>&1) || { echo "FAIL $1: set-up"; fail=$((fail+1)); return; }
+    (cd "$dir" && timeout 120 waveSPH > log 2> err); local rc=$?
+    local msg; msg=$(cat "$dir/err")
+    [ "$rc" = 1 ] && ok || bad "$1: exit code $rc (want 1)"
+    [[ "$msg" == *"$3"* ]] && ok || bad "$1: message lacks '$3': $msg"
+    [[ "$msg" == *"particle id"* && "$msg" == *"Last good state (t = "* && "$msg" == *"Try "* ]] \
+        && ok || bad "$1: message lacks where and what to try: $msg"
+    # The last good state: written as a complete time folder, or the start state on disk.
+    local good; good=$(sed -n 's/.*Last good state (t = [^ ]* s) written to \([^ ]*\)\/.*/\1/p' "$dir/err")
+    if [ -n "$good" ]; then
+        [ -s "$dir/$good/particles.vtu" ] && [ -s "$dir/$good/uniform/time" ] \
+            && ok || bad "$1: last good state '$good/' incomplete"
+    else
+        good=$(sed -n 's/.*Last good state (t = [^ ]* s) is the start state in \([^ ]*\)\/.*/\1/p' "$dir/err")
+        [ -n "$good" ] && [ -s "$dir/$good/particles.vtu" ] && [ ! -e "$dir/$good/uniform" ] \
+            && ok || bad "$1: no last good state named, or the start folder '$good/' was rewritten"
+    fi
+    noNaN "$dir" && ok || bad "$1: NaN or Inf in the files written"
+}
+
+attempt blowUp "sed -i 's/^adjustTimeStep .*/adjustTimeStep no;\ndeltaT 0.01;/' system/controlDict" "unstable at t = "
+attempt escape "sed -i 's/walls   (left right bottom);/walls (left bottom);/' constant/geometryDict" "escaped the domain through a wall"
+attempt collapse "sed -i 's/^maxCourant .*/maxCourant 0.2;\nminDeltaT 0.01;/' system/controlDict" "the time step collapsed"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
