@@ -31,7 +31,7 @@ attempt() { # name edit expected-fragment
     local msg; msg=$(cat "$dir/err")
     [ "$rc" = 1 ] && ok || bad "$1: exit code $rc (want 1)"
     [[ "$msg" == *"$3"* ]] && ok || bad "$1: message lacks '$3': $msg"
-    [[ "$msg" == *"particle id"* && "$msg" == *"Last good state (t = "* && "$msg" == *"Try "* ]] \
+    [[ "$msg" == *"particle id"* && "$msg" == *"Last good state (t = "* && "$msg" == *[Tt]"ry a smaller maxCourant"* ]] \
         && ok || bad "$1: message lacks where and what to try: $msg"
     # The last good state: written as a complete time folder, or the start state on disk.
     local good; good=$(sed -n 's/.*Last good state (t = [^ ]* s) written to \([^ ]*\)\/.*/\1/p' "$dir/err")
