@@ -11,6 +11,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
 
+# A build of the dictionary fuzzer only (clang, sanitizers): tests/fuzz/CMakeLists.txt.
+option(NAMI_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
+if(NAMI_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)

@@ -49,3 +49,9 @@ add_test(NAME cli.brokenCases
 # Blow-up, escape through a wall and time-step collapse stop the run cleanly (issue #7).
 add_test(NAME cli.instabilityStops
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/instabilityStops.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
+
+# The dictionary reader under libFuzzer + ASan/UBSan for 60 s, from a seed corpus of the
+# repository's dictionaries (its own clang build in build/fuzz; tests/fuzz/run.sh).
+add_test(NAME fuzz.dictionaryReader
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run.sh ${CMAKE_BINARY_DIR}/fuzz 60)
+set_tests_properties(fuzz.dictionaryReader PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "^SKIP:")
