@@ -12,12 +12,14 @@ if ! command -v clang++ > /dev/null || ! echo 'extern "C" int LLVMFuzzerTestOneI
     echo "SKIP: clang++ with libFuzzer not installed (apt-get install clang libclang-rt-14-dev)"
     exit 0
 fi
-if [ ! -x "$build/tests/fuzz/fuzzDictionary" ]; then
+if [ ! -f "$build/CMakeCache.txt" ]; then
     cmake -S "$top" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DNAMI_FUZZ=ON > "$build.log" 2>&1 \
-        && cmake --build "$build" >> "$build.log" 2>&1 || { cat "$build.log"; echo "FAIL: fuzzer build"; exit 1; }
+        || { cat "$build.log"; echo "FAIL: fuzzer configure"; exit 1; }
 fi
+cmake --build "$build" >> "$build.log" 2>&1 || { tail -30 "$build.log"; echo "FAIL: fuzzer build"; exit 1; }
 corpus="$build/corpus"; mkdir -p "$corpus"
-find "$top/tutorials" "$top/etc/caseDicts" "$top/tests/data" -type f ! -name '*.vtu' ! -name '*.csv' \
+# Seeds: every dictionary we have, and inputs that once failed (tests/fuzz/regressions).
+find "$top/tutorials" "$top/etc/caseDicts" "$top/tests/data" "$top/tests/fuzz/regressions" -type f ! -name '*.vtu' ! -name '*.csv' \
     -size -64k -exec cp -t "$corpus" {} + 2>/dev/null
 cd "$build" || exit 1
 "$build/tests/fuzz/fuzzDictionary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \

@@ -223,3 +223,15 @@ TEST(DictionaryWriter, RoundTrip) {
     EXPECT_EQ(back->subDict("sub").get<std::vector<Vec2>>("list").size(), 2u);
     EXPECT_EQ(back->subDict("FoamFile").get<std::string>("object"), "testDict");
 }
+
+// Found by the fuzzer: a string holding a quote or a backslash must be written escaped.
+TEST(DictionaryWriter, QuotesAndBackslashesInStringsRoundTrip) {
+    auto d = parse("q \"say \\\"hi\\\"\"; path \"C:\\\\dir\";\n");
+    EXPECT_EQ(d->get<std::string>("q"), "say \"hi\"");
+    EXPECT_EQ(d->get<std::string>("path"), "C:\\dir");
+    std::ostringstream os;
+    writeEntries(os, *d);
+    auto back = parse(os.str());
+    EXPECT_EQ(back->get<std::string>("q"), "say \"hi\"");
+    EXPECT_EQ(back->get<std::string>("path"), "C:\\dir");
+}

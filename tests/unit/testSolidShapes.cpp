@@ -22,12 +22,14 @@ void checkLining(const Polygon& solid, const std::string& what) {
     const auto faceless = [](Vec2 a, Vec2 b) {
         return std::fabs(a.z) < 1e-12 && std::fabs(b.z) < 1e-12;
     };
-    const std::vector<Vec2> wall = fittedWallParticles(solid, dx, 4, faceless);
+    const auto belowFloor = [](Vec2 q) { return q.z < 0; }; // the tank's bottom wall
+    const std::vector<Vec2> wall = fittedWallParticles(solid, dx, 4, faceless, belowFloor);
     ASSERT_GT(wall.size(), 10u) << what;
     double minSpacing = 1e9, maxNearest = 0;
     int firstLayer = 0;
     for (std::size_t i = 0; i < wall.size(); ++i) {
-        EXPECT_TRUE(solid.contains(wall[i])) << what << ": wall particle outside the solid";
+        EXPECT_TRUE(solid.contains(wall[i]) || wall[i].z < 0)
+            << what << ": wall particle outside the solid and the floor";
         double nearest = 1e9;
         for (std::size_t j = 0; j < wall.size(); ++j)
             if (j != i) nearest = std::min(nearest, norm(wall[i] - wall[j]));
@@ -75,6 +77,35 @@ void checkLining(const Polygon& solid, const std::string& what) {
                 << what << ": gap in the wall near (" << q.x << " " << q.z << ")";
         }
     }
+    // Full depth: behind every wet face the 4 layers are all there, also where the solid
+    // is thinner than they are (the toe of a slope standing on the floor: its layers run
+    // on into the floor). A missing layer there leaves a channel under the first layer
+    // along which water creeps into the solid.
+    const double orient = solid.signedArea() > 0 ? 1.0 : -1.0;
+    int missing = 0, probed = 0;
+    for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+        if (faceless(p[j], p[i])) continue;
+        const Vec2 t = (1 / norm(p[i] - p[j])) * (p[i] - p[j]);
+        const Vec2 inward = orient * Vec2{-t.z, t.x};
+        // The layer positions of the face (samples about dx apart along it): each must hold
+        // a wall particle or lie within 0.6 dx of one (the generator's spacing rule).
+        const int n = std::max(1, int(std::lround(norm(p[i] - p[j]) / dx)));
+        for (int s = 0; s < n; ++s) {
+            const Vec2 q0 = p[j] + ((s + 0.5) / n) * (p[i] - p[j]);
+            for (int k = 0; k < 4; ++k) {
+                const Vec2 q = q0 + ((k + 0.5) * dx) * inward;
+                if (!solid.contains(q) && !(q.z < 0 && q.z > -4 * dx)) continue;
+                double nearest = 1e9;
+                for (const Vec2& w : wall)
+                    nearest = std::min(nearest, norm(q - w));
+                ++probed;
+                if (nearest >= 0.6 * dx) ++missing;
+            }
+        }
+    }
+    EXPECT_GT(probed, 20) << what;
+    EXPECT_EQ(missing, 0) << what << ": " << missing << " of " << probed
+                          << " layer positions behind the faces have no wall particle";
 }
 
 Polygon solidFrom(const std::string& text) {
@@ -109,6 +140,11 @@ TEST(SolidShapes, RubbleMoundAndProfileFromFile) {
     std::filesystem::create_directories(file);
     std::ofstream(file / "section.dat") << "# x z\n1.0 0\n1.3 0.2\n1.35 0.45\n1.6 0.45\n1.6 0\n";
     checkLining(solidFrom("type profile; file \"section.dat\";"), "profile");
+}
+
+TEST(SolidShapes, GentleSlopeOnTheFloorKeepsItsLayersAtTheToe) {
+    // The 1:10 slope of the seawall tutorials: a 5.7 degree wedge at its toe.
+    checkLining(solidFrom("type polygon; points ((0 0) (2 0.2) (3 0.2) (3 0));"), "1:10 slope");
 }
 
 TEST(SolidShapes, BadShapesNamed) {

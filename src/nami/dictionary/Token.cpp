@@ -17,7 +17,14 @@ const std::string& Token::fileName() const {
 }
 
 std::string Token::spelling() const {
-    return kind == Kind::String ? '"' + text + '"' : text;
+    if (kind != Kind::String) return text;
+    // Quoted as the lexer reads it back: a backslash escapes the next character.
+    std::string s = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') s += '\\';
+        s += c;
+    }
+    return s + '"';
 }
 
 } // namespace nami

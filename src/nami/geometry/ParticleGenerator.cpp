@@ -2,6 +2,7 @@
 
 #include "nami/geometry/SolidShapes.hpp"
 #include "nami/geometry/WallLayers.hpp"
+#include "nami/neighbours/CellList.hpp"
 #include "nami/solver/CaseSettings.hpp"
 
 #include <algorithm>
@@ -217,9 +218,45 @@ GeneratedCase generateParticles(const Dictionary& g, const Dictionary& fluidProp
                 (j >= nz && walls["top"] && i >= -L);
             if (wall) pa.add(p.x, p.z, mass, rho0, ParticleType::Wall);
         }
+    // Solids' layers may run on into the tank's walls (below the floor, beyond a side);
+    // the tank's own particles that they come within 0.6 dx of give way to them.
+    auto inTankWalls = [&](Vec2 p) {
+        const double e = 1e-9 * dx;
+        return p.z < lo.z - e || p.x < lo.x - e || p.x > hi.x + e || p.z > hi.z + e;
+    };
+    std::vector<Vec2> fitted;
     for (const auto& s : solids)
-        for (const Vec2& p : fittedWallParticles(s.second, dx, L, onTankSide))
-            pa.add(p.x, p.z, mass, rho0, ParticleType::Wall);
+        for (const Vec2& p : fittedWallParticles(s.second, dx, L, onTankSide, inTankWalls))
+            fitted.push_back(p);
+    if (!fitted.empty()) {
+        CellList near;
+        std::vector<double> fx, fz;
+        for (const Vec2& p : fitted)
+            fx.push_back(p.x), fz.push_back(p.z);
+        near.build(fx, fz, dx);
+        std::vector<std::size_t> keep;
+        for (std::size_t k = 0; k < pa.size(); ++k) {
+            bool covered = false;
+            if (pa.type[k] == int(ParticleType::Wall)) {
+                int ix, iz;
+                near.cellCoords(pa.x[k], pa.z[k], ix, iz);
+                for (int jz = std::max(iz - 1, 0); jz <= std::min(iz + 1, near.nz() - 1) && !covered; ++jz)
+                    for (int jx = std::max(ix - 1, 0); jx <= std::min(ix + 1, near.nx() - 1); ++jx) {
+                        const int c = jz * near.nx() + jx;
+                        for (int q = near.cellStart()[c]; q < near.cellStart()[c + 1]; ++q) {
+                            const int f = near.sorted()[q];
+                            if (std::hypot(fx[f] - pa.x[k], fz[f] - pa.z[k]) < 0.6 * dx) covered = true;
+                        }
+                    }
+            }
+            if (!covered) keep.push_back(k);
+        }
+        pa.permute(keep);
+        for (std::size_t k = 0; k < pa.size(); ++k) // fluid (first) keeps its ids
+            pa.id[k] = std::int64_t(k);
+    }
+    for (const Vec2& p : fitted)
+        pa.add(p.x, p.z, mass, rho0, ParticleType::Wall);
     for (std::size_t k = 0; k < pa.size(); ++k)
         if (!pa.isFluid(k)) pa.p[k] = 0;
 

@@ -34,7 +34,8 @@ private:
 } // namespace
 
 std::vector<Vec2> fittedWallParticles(const Polygon& solid, double dx, int layers,
-                                      const std::function<bool(Vec2, Vec2)>& faceless) {
+                                      const std::function<bool(Vec2, Vec2)>& faceless,
+                                      const std::function<bool(Vec2)>& material) {
     const auto& pts = solid.points;
     const std::size_t n = pts.size();
     const double orientation = solid.signedArea() > 0 ? 1.0 : -1.0; // interior on the left if CCW
@@ -53,7 +54,7 @@ std::vector<Vec2> fittedWallParticles(const Polygon& solid, double dx, int layer
             const Vec2 nIn = inward(a, b);
             for (int s = 0; s < samples; ++s) {
                 const Vec2 p = a + ((s + 0.5) / samples) * (b - a) + offset * nIn;
-                if (solid.contains(p)) set.tryAdd(p);
+                if (solid.contains(p) || material(p)) set.tryAdd(p);
             }
         }
         // Reflex corners (interior angle > 180 deg): a fan between the two inward normals.
@@ -73,7 +74,7 @@ std::vector<Vec2> fittedWallParticles(const Polygon& solid, double dx, int layer
             for (int s = 1; s < steps; ++s) {
                 const double ang = a1 + sweep * s / steps;
                 const Vec2 p = v + offset * Vec2{std::cos(ang), std::sin(ang)};
-                if (solid.contains(p)) set.tryAdd(p);
+                if (solid.contains(p) || material(p)) set.tryAdd(p);
             }
         }
     }

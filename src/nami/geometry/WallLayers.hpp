@@ -11,8 +11,13 @@
 namespace nami {
 
 // 'faceless(a, b)': edges that face no water (e.g. lying on the tank's sides) get no layers.
+// 'material(p)': where wall particles may go besides the solid itself (the tank's walls),
+// so a solid standing on the tank floor keeps its full layers where it is thinner than
+// they are (the toe of a slope): clipped there, layers and floor rows would leave a
+// channel between them that water finds.
 std::vector<Vec2> fittedWallParticles(const Polygon& solid, double dx, int layers,
-                                      const std::function<bool(Vec2, Vec2)>& faceless);
+                                      const std::function<bool(Vec2, Vec2)>& faceless,
+                                      const std::function<bool(Vec2)>& material);
 
 // Distance from p to the nearest edge of 'solid' that faces water.
 double distanceToFaces(const Polygon& solid, Vec2 p,

@@ -1,0 +1,71 @@
+// Soak (issue #7): the verticalSeawall tutorial at dx = 5 cm for the paper's full 60 s.
+// It must run to its end (no blow-up, no particle escaping), overtop, keep the particle
+// ledger exact at every write (initial = in the domain + overtopped, nothing else
+// removed), and no fluid particle may get through a wall: in no saved snapshot is one
+// deeper inside the bed or the seawall than 1.5 dx from its wet face, i.e. past the
+// second layer of wall particles (layers sit at 0.5, 1.5, 2.5, 3.5 dx). Water pressed
+// into the first layer under impact (the crest's seaward corner) is counted and
+// reported; water under the bed's layers (the channel the generator once left at the
+// slope's toe: 1.8 dx deep) fails the test.
+#include "CaseRunner.hpp"
+
+#include "nami/dictionary/DictionaryReader.hpp"
+#include "nami/geometry/SolidShapes.hpp"
+#include "nami/geometry/WallLayers.hpp"
+#include "nami/io/ParticleVtk.hpp"
+#include "nami/solver/RestartState.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+using namespace nami;
+
+TEST(VerticalSeawall, CoarseSixtySecondsStableLedgerExactNoneThroughWalls) {
+    const std::string dir =
+        test::runTutorial("verticalSeawall", "verticalSeawall_soak",
+                          {{"constant/geometryDict", "dx", "0.05"},
+                           {"system/controlDict", "endTime", "60"}});
+    auto geometry = readDictionary(dir + "/constant/geometryDict", "constant/geometryDict");
+    std::vector<Polygon> solids;
+    const Dictionary& list = geometry->subDict("solids");
+    for (const auto& e : list.entries())
+        solids.push_back(readSolid(*e->dict, dir, 0.0, 0.05));
+    ASSERT_EQ(solids.size(), 2u);
+
+    const auto times = listTimeDirectories(dir, "particles.vtu");
+    ASSERT_EQ(times.back().name, "60");
+    const auto wet = [](Vec2 a, Vec2 b) { return !(a.z == 0 && b.z == 0); }; // not the floor
+    const auto faceless = [&](Vec2 a, Vec2 b) { return !wet(a, b); };
+    std::size_t snapshots = 0, inFirstLayer = 0, overtopped = 0, initial = 0;
+    double deepest = 0;
+    for (const auto& t : times) {
+        const Particles pa = readParticlesVtu(dir + "/" + t.name + "/particles.vtu");
+        for (std::size_t i = 0; i < pa.size(); ++i)
+            if (pa.isFluid(i))
+                for (const Polygon& s : solids)
+                    if (s.contains({pa.x[i], pa.z[i]})) {
+                        const double depth = distanceToFaces(s, {pa.x[i], pa.z[i]}, faceless);
+                        deepest = std::max(deepest, depth);
+                        inFirstLayer += depth > 0.5 * 0.05;
+                    }
+        RestartState st;
+        if (t.time == 0) {
+            initial = pa.count(ParticleType::Fluid);
+            continue;
+        }
+        ASSERT_TRUE(readRestartState(dir + "/" + t.name, st)) << t.name;
+        EXPECT_EQ(st.initialFluid, initial) << t.name;
+        EXPECT_EQ(st.removedOther, 0u) << t.name;
+        EXPECT_EQ(pa.count(ParticleType::Fluid) + st.overtopped, initial) << t.name;
+        overtopped = st.overtopped;
+        ++snapshots;
+    }
+    std::printf("verticalSeawall soak (dx 0.05, 60 s): %zu snapshots, %zu of %zu fluid particles "
+                "overtopped; fluid positions deeper than dx/2 inside a solid: %zu, deepest "
+                "%.3f m (%.2f dx)\n",
+                snapshots, overtopped, initial, inFirstLayer, deepest, deepest / 0.05);
+    EXPECT_EQ(snapshots, 120u);
+    EXPECT_GT(overtopped, 0u);
+    EXPECT_LT(deepest, 1.5 * 0.05);
+}
