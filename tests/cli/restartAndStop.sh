@@ -121,5 +121,23 @@ restartToEnd "$run" || bad "restart after SIGKILL"
 echo "  SIGKILL: $killed kills, restarts from $(grep -c '^Restart' "$run/log") time folders"
 compare "$run" 0 "after $killed SIGKILLs"
 
+# 5. The wavemaker: a coarse verticalSeawall (moving paddle, gauges), stopped at 1.5 s and
+#    restarted, against its uninterrupted 3 s run: the paddle must pick up exactly.
+wave="$work/wave"; cp -r "$top/tutorials/verticalSeawall" "$wave"
+sed -i 's/^dx .*/dx          0.05;/' "$wave/constant/geometryDict"
+sed -i 's/^endTime .*/endTime         3;/' "$wave/system/controlDict"
+(cd "$wave" && particleGen > log.particleGen 2>&1) || bad "wave: particleGen"
+cp -r "$wave" "$wave.restarted"
+(cd "$wave" && waveSPH > log 2>&1) || bad "wave: uninterrupted run"
+sed -i 's/^endTime .*/endTime         1.5;/' "$wave.restarted/system/controlDict"
+(cd "$wave.restarted" && waveSPH > log 2>&1) || bad "wave: first half"
+sed -i 's/^endTime .*/endTime         3;/' "$wave.restarted/system/controlDict"
+restartToEnd "$wave.restarted" || bad "wave: restart"
+for t in 2 2.5 3; do
+    cmp -s "$wave/$t/particles.vtu" "$wave.restarted/$t/particles.vtu" && ok || bad "wave: $t/particles.vtu differs after the restart at 1.5 s"
+done
+cmp -s <(merged "$wave" gauges surfaceElevation.dat) <(merged "$wave.restarted" gauges surfaceElevation.dat) \
+    && ok || bad "wave: gauge records differ after the restart"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

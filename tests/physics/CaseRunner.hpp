@@ -21,7 +21,8 @@ struct Edit {
     std::string file, keyword, value;
 };
 
-// Replaces the value of the first line "keyword value;" in file (appends if absent).
+// Replaces the value of the first line "keyword value;" in file (appends if absent);
+// an empty value removes the entry.
 inline void setKeyword(const std::string& path, const std::string& keyword,
                        const std::string& value) {
     std::ifstream in(path);
@@ -31,8 +32,9 @@ inline void setKeyword(const std::string& path, const std::string& keyword,
     const std::regex line("(^|\\n)([ \\t]*" + keyword + ")[ \\t]+[^;\\n]*;");
     std::smatch m;
     if (std::regex_search(text, m, line)) {
-        text = m.prefix().str() + m[1].str() + m[2].str() + " " + value + ";" + m.suffix().str();
-    } else {
+        text = m.prefix().str() + m[1].str() +
+               (value.empty() ? std::string() : m[2].str() + " " + value + ";") + m.suffix().str();
+    } else if (!value.empty()) {
         text += "\n" + keyword + " " + value + ";\n";
     }
     std::ofstream(path) << text;

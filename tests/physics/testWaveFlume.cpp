@@ -24,7 +24,13 @@ TEST(WaveFlume, WaveHeightOneWavelengthFromPaddle) {
                                                {"constant/waveProperties", "xStart", "7.7"},
                                                {"constant/waveProperties", "xEnd", "10.8"},
                                                {"system/controlDict", "endTime", "12"},
-                                               {"system/controlDict", "writeInterval", "0.5"}});
+                                               {"system/controlDict", "writeInterval", "0.5"},
+                                               // gauges beyond the shortened tank
+                                               {"system/controlDict", "G4", ""},
+                                               {"system/controlDict", "G5", ""},
+                                               {"system/controlDict", "G6", ""},
+                                               {"system/controlDict", "G7", ""},
+                                               {"system/controlDict", "G8", ""}});
     std::ifstream in(dir + "/postProcessing/gauges/0/surfaceElevation.dat");
     const Table t = readTable(in, "surfaceElevation.dat");
     ASSERT_EQ(t.names[2], "G1");

@@ -38,8 +38,7 @@ void writeEntries(std::ostream& os, const Dictionary& d, int indent) {
     const std::string pad(indent, ' ');
     for (const auto& e : d.entries()) {
         if (e->keyword == "FoamFile") continue;
-        const bool quote = e->keyword.find_first_of(" \t") != std::string::npos;
-        const std::string key = quote ? '"' + e->keyword + '"' : e->keyword;
+        const std::string key = isPlainWord(e->keyword) ? e->keyword : quotedString(e->keyword);
         if (e->isDict()) {
             os << pad << key << "\n" << pad << "{\n";
             writeEntries(os, *e->dict, indent + 4);

@@ -1,5 +1,6 @@
 #include "nami/dictionary/Token.hpp"
 
+#include <cctype>
 #include <cstdlib>
 
 namespace nami {
@@ -16,15 +17,36 @@ const std::string& Token::fileName() const {
     return file ? *file : none;
 }
 
-std::string Token::spelling() const {
-    if (kind != Kind::String) return text;
-    // Quoted as the lexer reads it back: a backslash escapes the next character.
+bool isPlainWord(const std::string& text) {
+    if (text.empty() || text.rfind("${", 0) == 0) return false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (std::isspace(static_cast<unsigned char>(c)) || c == '(' || c == ')' || c == '{' ||
+            c == '}' || c == '[' || c == ']' || c == ';' || c == '"')
+            return false;
+        if (c == '/' && i + 1 < text.size() && (text[i + 1] == '/' || text[i + 1] == '*'))
+            return false;
+    }
+    return true;
+}
+
+std::string quotedString(const std::string& text) {
     std::string s = "\"";
     for (const char c : text) {
         if (c == '"' || c == '\\') s += '\\';
         s += c;
     }
     return s + '"';
+}
+
+std::string Token::spelling() const {
+    if (kind == Kind::Punct) return text;
+    if (kind == Kind::Word && isPlainWord(text)) return text;
+    // A macro that kept blanks from ${...}, or a string: written so it reads back.
+    if (kind == Kind::Word && text.size() > 1 && text[0] == '$' &&
+        text.find_first_of("}\n") == std::string::npos)
+        return "${" + text.substr(1) + "}";
+    return quotedString(text);
 }
 
 } // namespace nami

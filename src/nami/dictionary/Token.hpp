@@ -19,4 +19,10 @@ struct Token {
     std::string spelling() const;
 };
 
+// True if 'text' reads back as this one word: no blank, bracket, brace, ';', quote or
+// comment start in it.
+bool isPlainWord(const std::string& text);
+// "text" with '"' and '\\' escaped, as the lexer reads a string back.
+std::string quotedString(const std::string& text);
+
 } // namespace nami

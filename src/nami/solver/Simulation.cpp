@@ -64,7 +64,7 @@ void Simulation::sortByCell() {
             out[k] = v[order[k]];
         v.swap(out);
     };
-    apply(restX_), apply(vx0_), apply(vz0_), apply(rho0_);
+    apply(restX_), apply(vx0_), apply(vz0_), apply(rho0_), apply(wallAx_), apply(wallAz_);
     paddleIndex_.clear();
     for (std::size_t i = 0; i < pa_.size(); ++i)
         if (pa_.type[i] == int(ParticleType::Paddle)) paddleIndex_.push_back(int(i));
