@@ -55,3 +55,17 @@ add_test(NAME cli.instabilityStops
 add_test(NAME fuzz.dictionaryReader
   COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run.sh ${CMAKE_BINARY_DIR}/fuzz 60)
 set_tests_properties(fuzz.dictionaryReader PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "^SKIP:")
+
+# ParaView: the tutorials' view on a short coarse case, checked and rendered (issue #10).
+add_test(NAME paraview.renderCase
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/renderCase.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/paraviewRender)
+set_tests_properties(paraview.renderCase PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "^SKIP:")
+
+# plotCase on a short run: every plot written, bad input named (issue #10).
+add_test(NAME cli.plotCase
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plotCase.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
+
+# cmake --install gives a working installation whose etc/bashrc sets PATH (issue #10).
+add_test(NAME cli.install
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -38,7 +38,9 @@ void writeEntries(std::ostream& os, const Dictionary& d, int indent) {
     const std::string pad(indent, ' ');
     for (const auto& e : d.entries()) {
         if (e->keyword == "FoamFile") continue;
-        const std::string key = isPlainWord(e->keyword) ? e->keyword : quotedString(e->keyword);
+        // A keyword starting with $ or # would read back as a macro or a directive.
+        const bool plain = isPlainWord(e->keyword) && e->keyword[0] != '$' && e->keyword[0] != '#';
+        const std::string key = plain ? e->keyword : quotedString(e->keyword);
         if (e->isDict()) {
             os << pad << key << "\n" << pad << "{\n";
             writeEntries(os, *e->dict, indent + 4);

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# plotCase (issue #10) on a short coarse verticalSeawall run: the four plots are written
+# and listed on stdout, they are not blank, a measured record is accepted, and bad input
+# gets one message and exit 1.
+set -u
+bin=$(cd "$1" && pwd); top=$(cd "$2" && pwd)
+export PATH="$bin:$PATH"
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+pass=0; fail=0
+ok() { pass=$((pass+1)); }
+bad() { echo "FAIL $*"; fail=$((fail+1)); }
+case="$work/case"
+cp -r "$top/tutorials/verticalSeawall" "$case"
+sed -i 's/^dx .*/dx          0.05;/' "$case/constant/geometryDict"
+sed -i 's/^endTime .*/endTime         12;/' "$case/system/controlDict"
+(cd "$case" && particleGen > log.particleGen 2>&1 && waveSPH -quiet > log.waveSPH 2>&1) || { echo "FAIL run"; exit 1; }
+
+out=$(plotCase -case "$case" -from 4 -to 12 -measured "$case/postProcessing/gauges/0/surfaceElevation.dat" 2> "$work/err"); rc=$?
+[ "$rc" = 0 ] && ok || bad "plotCase exit $rc: $(cat "$work/err")"
+for plot in gauges waveHeight overtopping energy; do
+    f="$case/plots/$plot.png"
+    if grep -qx "$f" <<< "$out" && [ -s "$f" ] && /usr/bin/python3 -c "
+import sys, matplotlib.image as m, numpy as np
+a = m.imread(sys.argv[1]); sys.exit(0 if len(np.unique(a.reshape(-1, a.shape[-1]), axis=0)) > 10 else 1)" "$f"
+    then ok; else bad "$plot.png not listed, missing or blank"; fi
+done
+[ ! -s "$work/err" ] && ok || bad "stderr not empty: $(cat "$work/err")"
+
+expect() { # message fragment, then the command
+    local frag="$1"; shift
+    local err; err=$("$@" 2>&1 >/dev/null); local rc=$?
+    [ "$rc" = 1 ] && [[ "$err" == *"$frag"* ]] && [ "$(grep -c . <<< "$err")" = 1 ] && ok \
+        || bad "'$*': exit $rc, '$err' (want exit 1 and '$frag')"
+}
+expect "case folder 'nowhere' not found" plotCase -case nowhere
+expect "-from 5 is not before -to 2" plotCase -case "$case" -from 5 -to 2
+printf '# time G1\n0 0.1\n0.1 abc\n' > "$work/broken.dat"
+expect "broken.dat:3: not a row of numbers" plotCase -case "$case" -measured "$work/broken.dat"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
