@@ -69,3 +69,7 @@ add_test(NAME cli.plotCase
 # cmake --install gives a working installation whose etc/bashrc sets PATH (issue #10).
 add_test(NAME cli.install
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# Solver header, progress lines, -quiet/-verbose; utilities' terminal-only progress (issue #10).
+add_test(NAME cli.progressAndLogs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/progressAndLogs.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 // within one write interval (the solver counts it, this utility does not); and between
 // snapshots it knows nothing of timing: its record has the write interval's resolution.
 #include "nami/core/CommandLine.hpp"
+#include "nami/core/TerminalProgress.hpp"
 #include "nami/core/InputError.hpp"
 #include "nami/core/TimeDirectories.hpp"
 #include "nami/dictionary/DictionaryReader.hpp"
@@ -20,7 +21,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <unistd.h>
 #include <unordered_map>
 
 namespace po = boost::program_options;
@@ -76,8 +76,7 @@ int main(int argc, char** argv) {
         std::printf("# Overtopping through the control line x = %g m, from saved time folders\n",
                     line);
         std::printf("# time\tvolume[m3/m]\tparticles\n");
-        const bool progress = isatty(STDERR_FILENO);
-        std::size_t k = 0;
+        nami::TerminalProgress progress("countOvertopping", times.size(), "time folders");
         for (const auto& td : times) {
             nami::ParticleFileInfo info;
             const nami::Particles pa =
@@ -98,10 +97,8 @@ int main(int argc, char** argv) {
                 "%s\n",
                 nami::formatRow({info.time, counter.volume(), double(counter.count())}).c_str());
             t.push_back(info.time), v.push_back(counter.volume());
-            if (progress)
-                std::fprintf(stderr, "\rcountOvertopping: %zu/%zu time folders", ++k, times.size());
+            progress.advance();
         }
-        if (progress) std::fprintf(stderr, "\n");
         const double q = nami::meanDischarge(t, v, from, to);
         std::printf("# mean discharge q over %g-%g s: %.6g m3/(m s) = %.6g l/(s m) = %.6g "
                     "cm3/cm/s; %ld particles, %.6g m3/m\n",

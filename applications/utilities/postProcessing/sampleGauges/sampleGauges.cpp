@@ -2,6 +2,7 @@
 // with the same code as the in-run 'gauges' function object: a table on stdout, or with
 // -write the in-run file layout under postProcessing/<name>Sampled/<firstTime>/.
 #include "nami/core/CommandLine.hpp"
+#include "nami/core/TerminalProgress.hpp"
 #include "nami/core/InputError.hpp"
 #include "nami/core/TimeDirectories.hpp"
 #include "nami/dictionary/DictionaryReader.hpp"
@@ -15,7 +16,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <unistd.h>
 
 namespace po = boost::program_options;
 
@@ -76,8 +76,7 @@ int main(int argc, char** argv) {
             else
                 std::printf("# %s\n", line.c_str());
         }
-        const bool progress = isatty(STDERR_FILENO);
-        std::size_t k = 0;
+        nami::TerminalProgress progress("sampleGauges", times.size(), "time folders");
         for (const auto& t : times) {
             nami::ParticleFileInfo info;
             const nami::Particles pa =
@@ -89,10 +88,8 @@ int main(int argc, char** argv) {
                 out->row(row);
             else
                 std::printf("%s\n", nami::formatRow(row).c_str());
-            if (progress)
-                std::fprintf(stderr, "\rsampleGauges: %zu/%zu time folders", ++k, times.size());
+            progress.advance();
         }
-        if (progress) std::fprintf(stderr, "\n");
         return 0;
     });
 }

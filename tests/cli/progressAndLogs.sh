@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Progress and logs (issue #10): the solver's header names version, case, threads,
+# particle counts and the scheme with all its settings; its progress lines give time,
+# percent, steps/s, particle-steps/s, elapsed and remaining time, vmax and dt; -quiet drops
+# them, -verbose adds the energy budget. Long utilities show progress on stderr only when
+# it is a terminal (run under a pseudo-terminal here), never on stdout or in a pipe.
+set -u
+bin=$(cd "$1" && pwd); top=$(cd "$2" && pwd)
+export PATH="$bin:$PATH"
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+pass=0; fail=0
+ok() { pass=$((pass+1)); }
+bad() { echo "FAIL $*"; fail=$((fail+1)); }
+case="$work/case"
+cp -r "$top/tutorials/stillWater" "$case"
+sed -i 's/^dx .*/dx          0.05;/' "$case/constant/geometryDict"
+sed -i 's/^endTime .*/endTime         1;/; s/^writeInterval .*/writeInterval   0.1;/' "$case/system/controlDict"
+cd "$case" && particleGen > log.particleGen 2>&1 || { echo "FAIL particleGen"; exit 1; }
+
+waveSPH > log.normal 2>&1 || bad "waveSPH failed"
+for field in "NamiSPH " "Case      : " "Date      : " "Threads   : " "Particles : " "fluid" \
+             "kernel wendlandC2" "momentum energyConserving" "integrator symplecticEuler" \
+             "artificialViscosity alpha" "densityDiffusion delta" "maxCourant" "writeInterval"; do
+    head -12 log.normal | grep -q -- "$field" && ok || bad "header lacks '$field'"
+done
+line=$(grep -m1 '^Time = ' log.normal)
+for field in " / 1 s (" "%)" "step " "dt " "vmax " "steps/s" "particle-steps/s" "elapsed 00:" "left 00:"; do
+    [[ "$line" == *"$field"* ]] && ok || bad "progress line lacks '$field': $line"
+done
+[ "$(grep -c '^Time = ' log.normal)" -ge 10 ] && ok || bad "fewer than 10 progress lines"
+waveSPH -quiet > log.quiet 2>&1 || bad "waveSPH -quiet failed"
+! grep -q '^Time = \|^Case ' log.quiet && grep -q '^End: ' log.quiet && ok || bad "-quiet still prints progress or lacks the summary"
+waveSPH -verbose > log.verbose 2>&1 || bad "waveSPH -verbose failed"
+grep -q '^    energy: kinetic' log.verbose && ok || bad "-verbose lacks the energy lines"
+
+for app in sampleGauges countOvertopping; do
+    args=""; [ $app = countOvertopping ] && args="-line 0.9"
+    $app $args > table.$app 2> err.$app || bad "$app failed: $(cat err.$app)"
+    [ ! -s err.$app ] && ok || bad "$app wrote to stderr in a pipe: $(cat err.$app)"
+    /usr/bin/python3 -c 'import pty, sys; pty.spawn(sys.argv[1:])' bash -c "$app $args > tty.$app" > pty.$app 2>&1
+    grep -q "$app: 11/11 time folders (100 %)" pty.$app && ok || bad "$app shows no progress on a terminal: $(cat pty.$app)"
+    cmp -s table.$app tty.$app && ok || bad "$app's table differs on a terminal (progress on stdout?)"
+done
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
