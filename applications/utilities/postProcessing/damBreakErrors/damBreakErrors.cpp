@@ -20,20 +20,29 @@ int main(int argc, char** argv) {
             "Oka (1996): a table on stdout, RMS lines in '#' comments.");
         cl.options().add_options()("width", po::value<double>()->required(), "column width a [m]")(
             "name", po::value<std::string>()->default_value("front"), "function object name")(
-            "data", po::value<std::string>(), "validation data folder (default etc/validation)");
+            "data", po::value<std::string>(), "validation data folder (default etc/validation)")(
+            "table", po::value<std::string>(),
+            "a front table 'time front height' [s, m, m] to compare instead of the case's "
+            "(another code's results, measured as damBreakFront does)");
         if (!cl.parse(argc, argv)) return 0;
         const std::string dir = cl.caseDir();
         const double a = cl.get<double>("width");
         if (!(a > 0)) throw nami::InputError("damBreakErrors: -width must be > 0");
         const std::string name = cl.get<std::string>("name");
-        auto starts = nami::listTimeDirectories(dir + "/postProcessing/" + name, "front.dat");
-        if (starts.empty())
-            throw nami::InputError(dir + "/postProcessing/" + name +
-                                   "/<startTime>/front.dat: not found (did waveSPH run with a "
-                                   "damBreakFront function object named '" +
-                                   name + "'?)");
-        const std::string table =
-            dir + "/postProcessing/" + name + "/" + starts.front().name + "/front.dat";
+        std::string table;
+        if (cl.has("table")) {
+            table = cl.get<std::string>("table");
+            if (!std::filesystem::exists(table))
+                throw nami::InputError("damBreakErrors: -table '" + table + "': file not found");
+        } else {
+            auto starts = nami::listTimeDirectories(dir + "/postProcessing/" + name, "front.dat");
+            if (starts.empty())
+                throw nami::InputError(dir + "/postProcessing/" + name +
+                                       "/<startTime>/front.dat: not found (did waveSPH run with "
+                                       "a damBreakFront function object named '" +
+                                       name + "'?)");
+            table = dir + "/postProcessing/" + name + "/" + starts.front().name + "/front.dat";
+        }
         const std::string data =
             cl.has("data") ? cl.get<std::string>("data") : nami::validationDataDir();
 
