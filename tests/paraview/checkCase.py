@@ -55,4 +55,7 @@ if os.path.exists(image):
     check(colours > 20, f"the image has {colours} colours: nothing drawn?")
 
 print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+sys.stdout.flush()
+# Debian's pvbatch 5.11 under Xvfb/Mesa may crash while tearing down its render window at
+# exit (SIGSEGV after the script has finished): leave without the teardown.
+os._exit(1 if failed else 0)

@@ -9,7 +9,15 @@ nami = os.environ.get("NAMI_DIR") or os.path.join(case, "..", "..")
 sys.path.insert(0, os.path.join(nami, "etc", "paraview"))
 from namiView import show_case  # noqa: E402
 
-objects = show_case(case)
+view = None
+if len(sys.argv) > 1:  # pvbatch: render at the image's size
+    from paraview import simple
+    view = simple.CreateView("RenderView")
+    view.ViewSize = [1600, 500]
+objects = show_case(case, view)
 if len(sys.argv) > 1:  # pvbatch paraviewState.py out.png
     from paraview import simple
     simple.SaveScreenshot(sys.argv[1], objects["view"], ImageResolution=[1600, 500])
+    print("wrote " + sys.argv[1])
+    sys.stdout.flush()
+    os._exit(0)  # pvbatch 5.11 under Xvfb may crash tearing its window down; the image is done
