@@ -11,6 +11,7 @@ script (or a test) can inspect them. Each tutorial's paraviewState.py calls it:
 """
 import os
 import re
+import sys
 
 from paraview import simple as pv
 
@@ -126,3 +127,17 @@ def show_case(case, view=None):
     view.CameraParallelScale = 0.55 * max(height, width * h / (0.88 * w))
     pv.Render(view)
     return objects
+
+
+def run_state(case, argv):
+    """A tutorial's paraviewState.py: in the GUI (no arguments) it sets up the view; under
+    pvbatch with an image name it renders the last step to that PNG and leaves."""
+    if not argv:
+        return show_case(case)
+    view = pv.CreateView("RenderView")
+    view.ViewSize = [1600, 500]
+    objects = show_case(case, view)
+    pv.SaveScreenshot(argv[0], objects["view"], ImageResolution=[1600, 500])
+    print("wrote " + argv[0])
+    sys.stdout.flush()
+    os._exit(0)  # pvbatch 5.11 under Xvfb may crash tearing its window down; the image is done

@@ -5,12 +5,7 @@
 # a fixed step 10x the stable one (blow-up), a tank without its right wall (water escapes
 # the domain), and a minimum step above the stable one (time-step collapse).
 set -u
-bin=$(cd "$1" && pwd); top=$(cd "$2" && pwd)
-export PATH="$bin:$PATH"
-work=$(mktemp -d); trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
-pass=0; fail=0
-ok() { pass=$((pass+1)); }
-bad() { echo "FAIL $*"; fail=$((fail+1)); }
+. "$(dirname "$0")/common.sh"
 
 noNaN() { # every table and particle file of the case is finite
     ! grep -rqiE '(^|[[:space:]])-?(nan|inf)' "$1/postProcessing" && /usr/bin/python3 - "$1" <<'PY'
@@ -24,8 +19,7 @@ PY
 
 attempt() { # name edit expected-fragment
     local dir="$work/$1"
-    cp -r "$top/tutorials/stillWater" "$dir"
-    sed -i 's/^dx .*/dx          0.05;/' "$dir/constant/geometryDict"
+    coarseCopy stillWater "$dir" 0.05
     (cd "$dir" && eval "$2" && particleGen > log.particleGen 2>&1) || { echo "FAIL $1: set-up"; fail=$((fail+1)); return; }
     (cd "$dir" && timeout 120 waveSPH > log 2> err); local rc=$?
     local msg; msg=$(cat "$dir/err")
@@ -50,5 +44,4 @@ attempt blowUp "sed -i 's/^adjustTimeStep .*/adjustTimeStep no;\ndeltaT 0.01;/' 
 attempt escape "sed -i 's/walls   (left right bottom);/walls (left bottom);/' constant/geometryDict" "escaped the domain through a wall"
 attempt collapse "sed -i 's/^maxCourant .*/maxCourant 0.2;\nminDeltaT 0.01;/' system/controlDict" "the time step collapsed"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -3,15 +3,9 @@
 # and listed on stdout, they are not blank, a measured record is accepted, and bad input
 # gets one message and exit 1.
 set -u
-bin=$(cd "$1" && pwd); top=$(cd "$2" && pwd)
-export PATH="$bin:$PATH"
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-pass=0; fail=0
-ok() { pass=$((pass+1)); }
-bad() { echo "FAIL $*"; fail=$((fail+1)); }
+. "$(dirname "$0")/common.sh"
 case="$work/case"
-cp -r "$top/tutorials/verticalSeawall" "$case"
-sed -i 's/^dx .*/dx          0.05;/' "$case/constant/geometryDict"
+coarseCopy verticalSeawall "$case" 0.05
 sed -i 's/^endTime .*/endTime         12;/' "$case/system/controlDict"
 (cd "$case" && particleGen > log.particleGen 2>&1 && waveSPH -quiet > log.waveSPH 2>&1) || { echo "FAIL run"; exit 1; }
 
@@ -36,5 +30,4 @@ expect "case folder 'nowhere' not found" plotCase -case nowhere
 expect "-from 5 is not before -to 2" plotCase -case "$case" -from 5 -to 2
 printf '# time G1\n0 0.1\n0.1 abc\n' > "$work/broken.dat"
 expect "broken.dat:3: not a row of numbers" plotCase -case "$case" -measured "$work/broken.dat"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -5,15 +5,9 @@
 # them, -verbose adds the energy budget. Long utilities show progress on stderr only when
 # it is a terminal (run under a pseudo-terminal here), never on stdout or in a pipe.
 set -u
-bin=$(cd "$1" && pwd); top=$(cd "$2" && pwd)
-export PATH="$bin:$PATH"
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-pass=0; fail=0
-ok() { pass=$((pass+1)); }
-bad() { echo "FAIL $*"; fail=$((fail+1)); }
+. "$(dirname "$0")/common.sh"
 case="$work/case"
-cp -r "$top/tutorials/stillWater" "$case"
-sed -i 's/^dx .*/dx          0.05;/' "$case/constant/geometryDict"
+coarseCopy stillWater "$case" 0.05
 sed -i 's/^endTime .*/endTime         1;/; s/^writeInterval .*/writeInterval   0.1;/' "$case/system/controlDict"
 cd "$case" && particleGen > log.particleGen 2>&1 || { echo "FAIL particleGen"; exit 1; }
 
@@ -41,5 +35,4 @@ for app in sampleGauges countOvertopping; do
     grep -q "$app: 11/11 time folders (100 %)" pty.$app && ok || bad "$app shows no progress on a terminal: $(cat pty.$app)"
     cmp -s table.$app tty.$app && ok || bad "$app's table differs on a terminal (progress on stdout?)"
 done
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -10,18 +10,14 @@
 # function-object tables (merged across restart folders) identical row for row, and the
 # particle ledger exact.
 set -u
-bin=$(cd "$1" && pwd); top=$(cd "$2" && pwd); kills="${3:-6}"
-export PATH="$bin:$PATH" OMP_NUM_THREADS=2
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-pass=0; fail=0
-ok() { pass=$((pass+1)); }
-bad() { echo "FAIL $*"; fail=$((fail+1)); }
+. "$(dirname "$0")/common.sh"
+kills="${3:-6}"
+export OMP_NUM_THREADS=2
 
 # The case: the damBreak tutorial at dx 0.025, 0.5 s, writing every 0.05 s, with an
 # overtopping line at x = 2 m and collection beyond 2.5 m.
 base="$work/base"
-cp -r "$top/tutorials/damBreak" "$base"
-sed -i 's/^dx .*/dx          0.025;/' "$base/constant/geometryDict"
+coarseCopy damBreak "$base" 0.025
 sed -i 's/^endTime .*/endTime         0.5;/; s/^writeInterval .*/writeInterval   0.05;/' "$base/system/controlDict"
 sed -i '/^functions$/{n;s/^{$/{\n    overtopping { type overtopping; interval 0.01; line 2.0; collectBeyond 2.5; }/}' "$base/system/controlDict"
 (cd "$base" && particleGen > log.particleGen 2>&1) || { echo "FAIL particleGen"; exit 1; }
@@ -123,8 +119,7 @@ compare "$run" 0 "after $killed SIGKILLs"
 
 # 5. The wavemaker: a coarse verticalSeawall (moving paddle, gauges), stopped at 1.5 s and
 #    restarted, against its uninterrupted 3 s run: the paddle must pick up exactly.
-wave="$work/wave"; cp -r "$top/tutorials/verticalSeawall" "$wave"
-sed -i 's/^dx .*/dx          0.05;/' "$wave/constant/geometryDict"
+wave="$work/wave"; coarseCopy verticalSeawall "$wave" 0.05
 sed -i 's/^endTime .*/endTime         3;/' "$wave/system/controlDict"
 (cd "$wave" && particleGen > log.particleGen 2>&1) || bad "wave: particleGen"
 cp -r "$wave" "$wave.restarted"
@@ -139,5 +134,4 @@ done
 cmp -s <(merged "$wave" gauges surfaceElevation.dat) <(merged "$wave.restarted" gauges surfaceElevation.dat) \
     && ok || bad "wave: gauge records differ after the restart"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish
