@@ -5,6 +5,7 @@
 #   2. SIGINT and SIGTERM during the run: exit 130/143 after writing a complete time folder;
 #   3. 'stopAt writeNow;' edited into the controlDict: exit 0 after writing;
 #   4. SIGKILL at random moments, repeated, each time restarted from the latest time;
+#   5. a moving wavemaker, 6. the verlet integrator, each stopped and restarted;
 # each time the run then goes on to endTime, and every time folder written after the stop
 # (particles.vtu and uniform/time) must be byte-identical to an uninterrupted run's, the
 # function-object tables (merged across restart folders) identical row for row, and the
@@ -133,5 +134,21 @@ for t in 2 2.5 3; do
 done
 cmp -s <(merged "$wave" gauges surfaceElevation.dat) <(merged "$wave.restarted" gauges surfaceElevation.dat) \
     && ok || bad "wave: gauge records differ after the restart"
+
+# 6. The verlet integrator (it keeps v and rho of the step before; at each write it restarts
+#    its sequence with an Euler step, as a restart must): a coarse dam break.
+vt="$work/verlet"; coarseCopy damBreak "$vt" 0.05
+echo "integrator verlet;" >> "$vt/system/sphSchemes"
+sed -i 's/^endTime .*/endTime         0.6;/; s/^writeInterval .*/writeInterval   0.1;/' "$vt/system/controlDict"
+(cd "$vt" && particleGen > log.particleGen 2>&1) || bad "verlet: particleGen"
+cp -r "$vt" "$vt.restarted"
+(cd "$vt" && waveSPH > log 2>&1) && grep -q "integrator verlet" "$vt/log" || bad "verlet: uninterrupted run"
+sed -i 's/^endTime .*/endTime         0.3;/' "$vt.restarted/system/controlDict"
+(cd "$vt.restarted" && waveSPH > log 2>&1) || bad "verlet: first half"
+sed -i 's/^endTime .*/endTime         0.6;/' "$vt.restarted/system/controlDict"
+restartToEnd "$vt.restarted" || bad "verlet: restart"
+for t in 0.4 0.5 0.6; do
+    cmp -s "$vt/$t/particles.vtu" "$vt.restarted/$t/particles.vtu" && ok || bad "verlet: $t/particles.vtu differs after the restart at 0.3 s"
+done
 
 finish
