@@ -118,20 +118,28 @@ restartToEnd "$run" || bad "restart after SIGKILL"
 echo "  SIGKILL: $killed kills, restarts from $(grep -c '^Restart' "$run/log") time folders"
 compare "$run" 0 "after $killed SIGKILLs"
 
+# splitRun LABEL CASE MID END TIMES...: CASE (generated) run to END in one go, and a copy
+# run to MID then restarted to END; the particle files at TIMES must be byte-identical.
+splitRun() {
+    local label="$1" dir="$2" mid="$3" end="$4" t; shift 4
+    cp -r "$dir" "$dir.restarted"
+    sed -i "s/^endTime .*/endTime         $end;/" "$dir/system/controlDict"
+    (cd "$dir" && waveSPH > log 2>&1) || bad "$label: uninterrupted run"
+    sed -i "s/^endTime .*/endTime         $mid;/" "$dir.restarted/system/controlDict"
+    (cd "$dir.restarted" && waveSPH > log 2>&1) || bad "$label: first part"
+    sed -i "s/^endTime .*/endTime         $end;/" "$dir.restarted/system/controlDict"
+    restartToEnd "$dir.restarted" || bad "$label: restart"
+    for t in "$@"; do
+        cmp -s "$dir/$t/particles.vtu" "$dir.restarted/$t/particles.vtu" && ok \
+            || bad "$label: $t/particles.vtu differs after the restart at $mid s"
+    done
+}
+
 # 5. The wavemaker: a coarse verticalSeawall (moving paddle, gauges), stopped at 1.5 s and
 #    restarted, against its uninterrupted 3 s run: the paddle must pick up exactly.
 wave="$work/wave"; coarseCopy verticalSeawall "$wave" 0.05
-sed -i 's/^endTime .*/endTime         3;/' "$wave/system/controlDict"
 (cd "$wave" && particleGen > log.particleGen 2>&1) || bad "wave: particleGen"
-cp -r "$wave" "$wave.restarted"
-(cd "$wave" && waveSPH > log 2>&1) || bad "wave: uninterrupted run"
-sed -i 's/^endTime .*/endTime         1.5;/' "$wave.restarted/system/controlDict"
-(cd "$wave.restarted" && waveSPH > log 2>&1) || bad "wave: first half"
-sed -i 's/^endTime .*/endTime         3;/' "$wave.restarted/system/controlDict"
-restartToEnd "$wave.restarted" || bad "wave: restart"
-for t in 2 2.5 3; do
-    cmp -s "$wave/$t/particles.vtu" "$wave.restarted/$t/particles.vtu" && ok || bad "wave: $t/particles.vtu differs after the restart at 1.5 s"
-done
+splitRun wave "$wave" 1.5 3 2 2.5 3
 cmp -s <(merged "$wave" gauges surfaceElevation.dat) <(merged "$wave.restarted" gauges surfaceElevation.dat) \
     && ok || bad "wave: gauge records differ after the restart"
 
@@ -139,16 +147,9 @@ cmp -s <(merged "$wave" gauges surfaceElevation.dat) <(merged "$wave.restarted" 
 #    its sequence with an Euler step, as a restart must): a coarse dam break.
 vt="$work/verlet"; coarseCopy damBreak "$vt" 0.05
 echo "integrator verlet;" >> "$vt/system/sphSchemes"
-sed -i 's/^endTime .*/endTime         0.6;/; s/^writeInterval .*/writeInterval   0.1;/' "$vt/system/controlDict"
+sed -i 's/^writeInterval .*/writeInterval   0.1;/' "$vt/system/controlDict"
 (cd "$vt" && particleGen > log.particleGen 2>&1) || bad "verlet: particleGen"
-cp -r "$vt" "$vt.restarted"
-(cd "$vt" && waveSPH > log 2>&1) && grep -q "integrator verlet" "$vt/log" || bad "verlet: uninterrupted run"
-sed -i 's/^endTime .*/endTime         0.3;/' "$vt.restarted/system/controlDict"
-(cd "$vt.restarted" && waveSPH > log 2>&1) || bad "verlet: first half"
-sed -i 's/^endTime .*/endTime         0.6;/' "$vt.restarted/system/controlDict"
-restartToEnd "$vt.restarted" || bad "verlet: restart"
-for t in 0.4 0.5 0.6; do
-    cmp -s "$vt/$t/particles.vtu" "$vt.restarted/$t/particles.vtu" && ok || bad "verlet: $t/particles.vtu differs after the restart at 0.3 s"
-done
+splitRun verlet "$vt" 0.3 0.6 0.4 0.5 0.6
+grep -q "integrator verlet" "$vt/log" && ok || bad "verlet: the run did not use the verlet integrator"
 
 finish
