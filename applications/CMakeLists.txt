@@ -7,12 +7,14 @@ endfunction()
 
 nami_application(waveSPH solvers/waveSPH)
 nami_application(particleGen utilities/preProcessing/particleGen)
+nami_application(fitWavemaker utilities/preProcessing/fitWavemaker)
 nami_application(dictCheck utilities/miscellaneous/dictCheck)
 nami_application(damBreakErrors utilities/postProcessing/damBreakErrors)
 nami_application(oscillation utilities/postProcessing/oscillation)
 nami_application(waveStats utilities/postProcessing/waveStats)
 nami_application(sampleGauges utilities/postProcessing/sampleGauges)
 nami_application(countOvertopping utilities/postProcessing/countOvertopping)
+nami_application(reflectionAnalysis utilities/postProcessing/reflectionAnalysis)
 
 # Python utilities: copied beside the executables in the build tree, installed with them.
 function(nami_python_application name dir)

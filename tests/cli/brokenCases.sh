@@ -10,7 +10,7 @@ pass=0; fail=0
 trim() { local s="$1"; s="${s#"${s%%[![:space:]]*}"}"; printf '%s' "${s%"${s##*[![:space:]]}"}"; }
 
 # Coarse, generated copies of the base tutorials.
-for base in stillWater verticalSeawall; do
+for base in stillWater verticalSeawall waveFromRecord; do
     cp -r "$top/tutorials/$base" "$work/$base"
     sed -i 's/^dx .*/dx          0.05;/' "$work/$base/constant/geometryDict"
     (cd "$work/$base" && particleGen > log.particleGen 2>&1) || { echo "FAIL generating $base"; exit 1; }

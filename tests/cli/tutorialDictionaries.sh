@@ -4,7 +4,8 @@
 set -u
 bin="$1"; top="$2"
 fail=0; n=0
-files=$(ls "$top"/tutorials/*/system/* "$top"/tutorials/*/constant/* "$top"/etc/caseDicts/* 2>/dev/null)
+# (constant/*.dat are tables: records, paddle motions, not dictionaries)
+files=$(ls "$top"/tutorials/*/system/* "$top"/tutorials/*/constant/* "$top"/etc/caseDicts/* 2>/dev/null | grep -v "\.dat$")
 for f in $files; do
     n=$((n+1))
     out=$("$bin/dictCheck" "$f" 2>&1) || { echo "FAIL dictCheck $f: $out"; fail=$((fail+1)); }

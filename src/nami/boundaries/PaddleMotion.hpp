@@ -11,11 +11,15 @@
 //       rampPeriods 2;          // smooth start: X multiplied by (1 - cos(pi t / Tr)) / 2
 //       secondOrder yes;        // Madsen (1971) correction against the free 2nd harmonic
 //       phase       0;          // [rad]
+//       stopTime    40;         // optional: a wave train; from here X ramps down as it rose
 //   }
 //   wavemaker { type timeSeries; file "paddle.dat"; quantity displacement; }
 //       'file' holds rows "t X" (or "t U" for quantity velocity), '#' comments allowed;
 //       interpolated by a natural cubic spline (C2: smooth velocity and acceleration).
 //       Before the first time the paddle holds its first value, after the last its last.
+//       A third column, if present, is the elevation the motion is meant to make at the
+//       paddle face (fitWavemaker writes it); otherwise linear theory gives it.
+//   Either may add 'activeAbsorption yes;' (or a sub-dictionary): see ActiveAbsorption.
 //
 // Regular waves: S = H / m1 with m1 = pistonTransfer(kh) (Biesel), and
 //   X(t) = r(t) [ S/2 sin(w t + phase) + S2 sin(2 (w t + phase)) ],  S2 from Madsen.
@@ -34,6 +38,11 @@ public:
     virtual ~PaddleMotion() = default;
     virtual double displacement(double t) const = 0;
     virtual std::string describe() const = 0;
+    // Surface elevation at the paddle face of the progressive waves this motion is meant
+    // to make (active absorption subtracts it from the measured level).
+    virtual double targetElevation(double t) const = 0;
+    // The period of the waves it makes (regular) or of its spectral peak (time series).
+    virtual double period() const = 0;
     double velocity(double t) const;
     double acceleration(double t) const;
     // Smallest and largest X over [t0, t1] (sampled every 1e-3 s), for checks.

@@ -2,6 +2,7 @@
 
 #include "nami/neighbours/CellList.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace nami {
@@ -40,16 +41,39 @@ SurfaceGauges::SurfaceGauges(GaugeSettings settings, Kernel kernel, double rho0)
     : settings_(std::move(settings)), kernel_(kernel), rho0_(rho0) {}
 
 std::vector<double> SurfaceGauges::measure(const Particles& pa) const {
-    // Fluid particles only, binned once for all gauges.
-    std::vector<double> fx, fz, fv;
-    for (std::size_t i = 0; i < pa.size(); ++i)
-        if (pa.isFluid(i))
-            fx.push_back(pa.x[i]), fz.push_back(pa.z[i]), fv.push_back(pa.m[i] / rho0_);
-    std::vector<double> eta;
+    std::vector<std::pair<double, double>> lines;
+    for (const Gauge& g : settings_.gauges)
+        lines.push_back({g.x, g.zMin});
+    return elevations(pa, lines);
+}
+
+double SurfaceGauges::elevation(const Particles& pa, double x, double zMin) const {
+    return elevations(pa, {{x, zMin}}).front();
+}
+
+std::vector<double>
+SurfaceGauges::elevations(const Particles& pa,
+                          const std::vector<std::pair<double, double>>& lines) const {
+    // Fluid particles within a kernel radius of a gauge line only, binned once for all.
     const double radius = kernelRadius(kernel_);
+    // Taken in id order, so the sums do not depend on where particles sit in memory.
+    std::vector<std::size_t> near;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        if (!pa.isFluid(i)) continue;
+        bool close = false;
+        for (const auto& line : lines)
+            close = close || std::abs(pa.x[i] - line.first) < radius;
+        if (close) near.push_back(i);
+    }
+    std::sort(near.begin(), near.end(),
+              [&](std::size_t a, std::size_t b) { return pa.id[a] < pa.id[b]; });
+    std::vector<double> fx, fz, fv;
+    for (const std::size_t i : near)
+        fx.push_back(pa.x[i]), fz.push_back(pa.z[i]), fv.push_back(pa.m[i] / rho0_);
+    std::vector<double> eta;
     if (fx.empty()) {
-        for (const Gauge& g : settings_.gauges)
-            eta.push_back(g.zMin - settings_.stillWaterLevel);
+        for (const auto& line : lines)
+            eta.push_back(line.second - settings_.stillWaterLevel);
         return eta;
     }
     CellList cells;
@@ -75,16 +99,16 @@ std::vector<double> SurfaceGauges::measure(const Particles& pa) const {
     };
 
     const double thr = settings_.threshold;
-    for (const Gauge& g : settings_.gauges) {
-        const int samples = int(std::floor((settings_.zMax - g.zMin) / settings_.dz + 1e-9)) + 1;
+    for (const auto& [x, zMin] : lines) {
+        const int samples = int(std::floor((settings_.zMax - zMin) / settings_.dz + 1e-9)) + 1;
         // Up from zMin to the first wet sample (phi >= threshold; near the bed phi is low
         // because walls are not counted), then on to the first dry one above it.
-        double surface = g.zMin;
+        double surface = zMin;
         bool wet = false;
         double prev = 0;
         for (int s = 0; s < samples; ++s) {
-            const double z = g.zMin + s * settings_.dz;
-            const double cur = phi(g.x, z);
+            const double z = zMin + s * settings_.dz;
+            const double cur = phi(x, z);
             if (!wet) {
                 wet = cur >= thr;
             } else if (cur < thr) {

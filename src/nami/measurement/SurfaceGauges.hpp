@@ -17,6 +17,7 @@
 #include "nami/particles/Particles.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace nami {
@@ -47,8 +48,13 @@ public:
     const GaugeSettings& settings() const { return settings_; }
     // Elevation eta at every gauge, in the gauges' order.
     std::vector<double> measure(const Particles& particles) const;
+    // Elevation on one vertical line at x sampled up from zMin (the active absorber's
+    // gauge, which moves with the paddle).
+    double elevation(const Particles& particles, double x, double zMin) const;
 
 private:
+    std::vector<double> elevations(const Particles& particles,
+                                   const std::vector<std::pair<double, double>>& lines) const;
     GaugeSettings settings_;
     Kernel kernel_;
     double rho0_;

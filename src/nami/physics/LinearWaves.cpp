@@ -38,3 +38,12 @@ double ursellNumber(double H, double L, double depth) {
 }
 
 } // namespace nami
+
+namespace nami {
+
+double stokesSecondHarmonicAmplitude(double H, double depth, double k) {
+    const double kh = k * depth, s = std::sinh(kh);
+    return H * H * k / 16 * std::cosh(kh) * (2 + std::cosh(2 * kh)) / (s * s * s);
+}
+
+} // namespace nami

@@ -21,3 +21,11 @@ double madsenSecondOrderAmplitude(double waveHeight, double depth, double k);
 double ursellNumber(double waveHeight, double wavelength, double depth);
 
 } // namespace nami
+
+namespace nami {
+
+// Bound second-harmonic amplitude of a Stokes wave of height H (Stokes 1847):
+//   a2 = H^2 k / 16 cosh kh (2 + cosh 2kh) / sinh^3 kh.
+double stokesSecondHarmonicAmplitude(double waveHeight, double depth, double k);
+
+} // namespace nami

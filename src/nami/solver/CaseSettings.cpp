@@ -111,4 +111,11 @@ double waterDepth(const Particles& pa, double dx) {
     return hi >= lo ? hi - lo + dx : 0;
 }
 
+double waterSurfaceLevel(const Particles& pa, double dx) {
+    double hi = -1e300;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        if (pa.isFluid(i)) hi = std::max(hi, pa.z[i]);
+    return hi + 0.5 * dx;
+}
+
 } // namespace nami

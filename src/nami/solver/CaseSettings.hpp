@@ -58,5 +58,7 @@ MeasurementContext readMeasurementContext(const std::string& caseDir);
 double spacingFromMass(const Particles& pa, double rho0);
 // Height of the water column (max z - min z + dx) of the fluid particles.
 double waterDepth(const Particles& pa, double dx);
+// z of the still surface: the top fluid particles' z + dx/2.
+double waterSurfaceLevel(const Particles& pa, double dx);
 
 } // namespace nami

@@ -30,6 +30,7 @@ void writeRestartState(const std::string& timeDir, const RestartState& s) {
        << "}\n"
        << "functionObjects\n{\n"
        << s.functionObjects << "}\n";
+    if (!s.wavemaker.empty()) os << "wavemaker\n{\n" << s.wavemaker << "}\n";
     std::filesystem::create_directories(timeDir + "/uniform");
     writeTextAtomically(timeDir + "/uniform/time", os.str());
 }
@@ -38,11 +39,15 @@ const Dictionary* RestartState::functionObjectState(const std::string& name) con
     return file ? file->subDict("functionObjects").findDict(name) : nullptr;
 }
 
+const Dictionary* RestartState::wavemakerState() const {
+    return file ? file->findDict("wavemaker") : nullptr;
+}
+
 bool readRestartState(const std::string& timeDir, RestartState& s) {
     const std::string path = timeDir + "/uniform/time";
     if (!std::filesystem::exists(path)) return false;
     auto d = readDictionary(path, path);
-    d->checkKeywords({"value", "index", "maxAcceleration", "ledger", "functionObjects"});
+    d->checkKeywords({"value", "index", "maxAcceleration", "ledger", "functionObjects", "wavemaker"});
     s.time = d->get<double>("value");
     s.step = d->get<long>("index");
     s.maxAcceleration = d->getNonNegative("maxAcceleration");

@@ -20,9 +20,12 @@ struct RestartState {
     std::size_t initialFluid = 0, overtopped = 0, removedOther = 0;
     // Writing: entries 'name { ... }' from FunctionObject::writeState, one per object.
     std::string functionObjects;
+    // Writing: the wavemaker's state entries (active absorption), "" for none.
+    std::string wavemaker;
     // Reading: the file's 'functionObjects' sub-dictionary (FunctionObject::readState).
     std::shared_ptr<const Dictionary> file;
     const Dictionary* functionObjectState(const std::string& name) const;
+    const Dictionary* wavemakerState() const; // nullptr when the file has none
 };
 
 // "<timeDir>/uniform/time", written atomically.

@@ -135,33 +135,49 @@ void Simulation::densityRate() {
 }
 
 void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference,
-                           double referenceTime) {
+                           double referenceTime, std::unique_ptr<ActiveAbsorption> absorber) {
     paddle_ = std::move(motion);
+    absorber_ = paddle_ ? std::move(absorber) : nullptr;
     paddleIndex_.clear();
-    const double X = paddle_ ? paddle_->displacement(time_) : 0;
+    const double X = paddleDisplacement(time_);
     std::unordered_map<std::int64_t, double> restById;
     if (reference && paddle_) {
-        const double X0 = paddle_->displacement(referenceTime);
+        const double X0 = paddle_->displacement(referenceTime); // no correction yet then
         for (std::size_t j = 0; j < reference->size(); ++j)
             if (reference->type[j] == int(ParticleType::Paddle))
                 restById[reference->id[j]] = reference->x[j] - X0;
     }
+    faceRest_ = -1e300;
     for (std::size_t i = 0; i < pa_.size(); ++i)
         if (pa_.type[i] == int(ParticleType::Paddle)) {
             paddleIndex_.push_back(int(i));
             const auto it = restById.find(pa_.id[i]);
             restX_[i] = it != restById.end() ? it->second : pa_.x[i] - X;
+            faceRest_ = std::max(faceRest_, restX_[i]);
         }
     wallAx_.assign(paddle_ ? pa_.size() : 0, 0.0);
     wallAz_.clear();
     if (paddle_) movePaddle(time_);
 }
 
+double Simulation::paddleDisplacement(double t) const {
+    if (!paddle_) return 0;
+    return paddle_->displacement(t) + (absorber_ ? absorber_->displacement(t) : 0.0);
+}
+
+double Simulation::paddleVelocity(double t) const {
+    return paddle_->velocity(t) + (absorber_ ? absorber_->velocity() : 0.0);
+}
+
+std::string Simulation::wavemakerStateEntries() const {
+    return absorber_ ? absorber_->stateEntries() : "";
+}
+
 // Paddle particles at X(t), moving with U(t); their acceleration enters the wall pressure.
 void Simulation::movePaddle(double t) {
     if (!paddle_) return;
-    const double X = paddle_->displacement(t), U = paddle_->velocity(t),
-                 A = paddle_->acceleration(t);
+    const double X = paddleDisplacement(t), U = paddleVelocity(t),
+                 A = paddle_->acceleration(t) + (absorber_ ? absorber_->acceleration() : 0.0);
     for (const int i : paddleIndex_) {
         pa_.x[i] = restX_[i] + X;
         pa_.vx[i] = U;
@@ -184,6 +200,8 @@ void Simulation::step(double dt) {
         break;
     }
     time_ += dt;
+    if (absorber_) // the level the step has made, in front of the paddle where it now is
+        absorber_->update(pa_, time_, faceRest_ + paddleDisplacement(time_), *paddle_);
     movePaddle(time_);
     if (damping_.active()) damping_.apply(pa_, dt);
 }
@@ -200,7 +218,7 @@ void Simulation::symplecticEuler(double dt) {
         pa_.vz[i] += dt * az_[i];
     }
     if (paddle_) { // the paddle's v^{n+1}, at its positions r^n like everything else
-        const double U = paddle_->velocity(time_ + dt);
+        const double U = paddleVelocity(time_ + dt);
         for (int i : paddleIndex_)
             pa_.vx[i] = U;
     }

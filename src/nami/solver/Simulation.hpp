@@ -1,6 +1,7 @@
 #pragma once
 // Simulation: the particle state and one time step of the chosen integrator.
 // The time loop (writing, function objects, logs) lives in TimeLoop.
+#include "nami/boundaries/ActiveAbsorption.hpp"
 #include "nami/boundaries/DampingZone.hpp"
 #include "nami/boundaries/PaddleMotion.hpp"
 #include "nami/kernels/Kernels.hpp"
@@ -40,8 +41,17 @@ public:
     // as the current ones minus X(time()).
     // On a restart, 'reference' (the particles at 'referenceTime', normally 0/) gives the
     // rest positions by id, so the paddle moves exactly as in the uninterrupted run.
+    // 'absorber' (optional, its state already restored on a restart) corrects the motion so
+    // that waves coming back to the paddle are absorbed.
     void setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference = nullptr,
-                   double referenceTime = 0);
+                   double referenceTime = 0, std::unique_ptr<ActiveAbsorption> absorber = nullptr);
+    // The paddle's displacement X(t) (motion plus absorption correction); 0 without one.
+    bool hasPaddle() const { return paddle_ != nullptr; }
+    double paddleDisplacement(double t) const;
+    double paddleVelocity(double t) const;
+    double absorptionDisplacement(double t) const { return absorber_ ? absorber_->displacement(t) : 0; }
+    // The absorber's restart entries ("" without one).
+    std::string wavemakerStateEntries() const;
     void setDamping(const DampingZone& zone) { damping_ = zone; }
 
     // Takes the particles with remove[i] != 0 out of the computation (water that has
@@ -101,6 +111,8 @@ private:
     std::shared_ptr<const PaddleMotion> paddle_;
     std::vector<int> paddleIndex_;
     std::vector<double> restX_; // per particle: paddle rest position (others unused)
+    double faceRest_ = 0;       // rest x of the paddle's front particles
+    std::unique_ptr<ActiveAbsorption> absorber_;
     // Verlet list: neighbours within radius + skin, rebuilt when a particle has moved
     // skin/2 since the last build; particles are sorted by cell at each rebuild.
     double skin_ = 0;

@@ -70,6 +70,7 @@ RestartState captureState(const Simulation& sim, long step,
     s.maxAcceleration = sim.maxAcceleration();
     const Simulation::Ledger l = sim.ledger();
     s.initialFluid = l.initial, s.overtopped = l.overtopped, s.removedOther = l.removedOther;
+    s.wavemaker = sim.wavemakerStateEntries();
     for (const auto& f : functions) {
         const std::string entries = f->stateEntries();
         if (entries.empty()) continue;
@@ -102,7 +103,8 @@ std::string nowString() {
 // constant/waveProperties (optional): the piston wavemaker and the absorbing zone.
 // Returns the header lines describing them.
 std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, double depth,
-                                const ControlSettings& ctl, const Particles* reference) {
+                                const ControlSettings& ctl, const Particles* reference,
+                                const RestartState* saved, double rho0) {
     const std::string rel = "constant/waveProperties";
     if (!std::filesystem::exists(caseDir + "/" + rel)) return "";
     auto dict = readDictionary(caseDir + "/" + rel, rel);
@@ -130,8 +132,21 @@ std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, dou
                                  "supports only " +
                                  std::to_string(std::max(room, 0.0)) +
                                  " m: raise paddleTravel in the tank of constant/geometryDict");
-        sim.setPaddle(motion, reference, ctl.startTime);
-        text += "Wavemaker : " + motion->describe() + "\n";
+        std::unique_ptr<ActiveAbsorption> absorber;
+        ActiveAbsorptionSettings as;
+        as.depth = wm->getPositiveOrDefault("depth", depth);
+        as.g = -sim.settings().g.z;
+        const Particles& still = reference ? *reference : pa;
+        as.stillWaterLevel = waterSurfaceLevel(still, sim.settings().dx);
+        const double dx = sim.settings().dx;
+        if (readActiveAbsorption(*wm, kernelRadius(sim.kernel()) + 0.5 * dx, motion->period(), as)) {
+            absorber = std::make_unique<ActiveAbsorption>(as, sim.kernel(), rho0, dx);
+            if (const Dictionary* st = saved ? saved->wavemakerState() : nullptr)
+                absorber->restoreState(*st);
+            text += "Absorption: " + absorber->describe() + "\n";
+        }
+        sim.setPaddle(motion, reference, ctl.startTime, std::move(absorber));
+        text = "Wavemaker : " + motion->describe() + "\n" + text;
     } else if (dict->found("wavemaker")) {
         dict->fail("wavemaker", "expects a sub-dictionary { type regular|timeSeries; ... }");
     }
@@ -218,7 +233,8 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
         sim.setMaxAcceleration(saved.maxAcceleration);
         sim.setLedgerHistory(saved.initialFluid, saved.overtopped);
     }
-    const std::string wavemakerText = setUpWaveBoundaries(caseDir, sim, depth, ctl, paddleReference);
+    const std::string wavemakerText = setUpWaveBoundaries(
+        caseDir, sim, depth, ctl, paddleReference, haveState ? &saved : nullptr, fluid.rho0);
 
     FunctionObjectContext ctx{caseDir, t0, s.dx, fluid.rho0, s.scheme.h, s.scheme.kernel};
     {

@@ -1,0 +1,137 @@
+#include "nami/boundaries/ActiveAbsorption.hpp"
+
+#include "nami/physics/LinearWaves.hpp"
+#include "nami/solver/RestartState.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace nami {
+
+void absorptionGain(const ActiveAbsorptionSettings& s, double& gain, double& speed) {
+    if (s.period <= 0) {
+        gain = std::sqrt(s.g / s.depth), speed = std::sqrt(s.g * s.depth);
+        return;
+    }
+    const double omega = 2 * M_PI / s.period, k = waveNumber(omega, s.depth, s.g);
+    gain = omega / pistonTransfer(k * s.depth);
+    speed = omega / k;
+}
+
+bool readActiveAbsorption(const Dictionary& wm, double defaultOffset, double defaultPeriod,
+                          ActiveAbsorptionSettings& s) {
+    if (!wm.found("activeAbsorption")) return false;
+    s.gaugeOffset = defaultOffset;
+    s.period = defaultPeriod;
+    if (defaultPeriod > 0) s.driftTime = std::max(5.0, 8 * defaultPeriod);
+    const Dictionary* d = wm.findDict("activeAbsorption");
+    if (d) {
+        d->checkKeywords({"gaugeOffset", "driftTime", "filterTime", "period"});
+        s.gaugeOffset = d->getPositiveOrDefault("gaugeOffset", defaultOffset);
+        s.driftTime = d->getPositiveOrDefault("driftTime", s.driftTime);
+        s.period = d->getNonNegativeOrDefault("period", defaultPeriod);
+        if (s.gaugeOffset > s.depth)
+            d->fail("gaugeOffset", "puts the gauge more than a depth from the paddle, where "
+                                   "the correction no longer holds");
+    } else if (!wm.get<bool>("activeAbsorption")) {
+        return false;
+    }
+    double gain, speed;
+    absorptionGain(s, gain, speed);
+    const double travel = s.gaugeOffset / speed;
+    s.filterTime = d ? d->getNonNegativeOrDefault("filterTime", 0.5 * travel) : 0.5 * travel;
+    if (d && s.filterTime > travel)
+        d->fail("filterTime", "must not exceed the gauge-to-face travel time " +
+                                  std::to_string(travel) + " s (gaugeOffset / c)");
+    return true;
+}
+
+namespace {
+
+GaugeSettings absorberGauge(const ActiveAbsorptionSettings& s, double dx) {
+    GaugeSettings g;
+    g.zMin = s.stillWaterLevel - 0.7 * s.depth; // deeper than any trough the paddle makes
+    g.zMax = s.stillWaterLevel + s.depth;
+    g.dz = dx / 4;
+    g.stillWaterLevel = s.stillWaterLevel;
+    return g;
+}
+
+} // namespace
+
+ActiveAbsorption::ActiveAbsorption(ActiveAbsorptionSettings settings, Kernel kernel, double rho0,
+                                   double dx)
+    : s_(settings), gauge_(absorberGauge(settings, dx), kernel, rho0) {
+    absorptionGain(s_, gain_, speed_);
+    delay_ = std::max(0.0, s_.gaugeOffset / speed_ - s_.filterTime);
+}
+
+double ActiveAbsorption::delayedMeasurement(double t) const {
+    if (history_.empty()) return 0;
+    if (t <= history_.front().first) return history_.front().second;
+    for (std::size_t k = history_.size() - 1; k > 0; --k) { // newest first: t is near the end
+        const auto& [t0, e0] = history_[k - 1];
+        const auto& [t1, e1] = history_[k];
+        if (t >= t0) return e0 + (e1 - e0) * (t - t0) / (t1 - t0);
+    }
+    return history_.front().second;
+}
+
+void ActiveAbsorption::update(const Particles& pa, double t, double faceX,
+                              const PaddleMotion& target) {
+    const double dt = started_ ? t - time_ : 0;
+    xc_ = displacement(t);
+    time_ = t;
+    const double eta = gauge_.elevation(pa, faceX + s_.gaugeOffset, gauge_.settings().zMin);
+    filtered_ = !started_ || s_.filterTime <= 0
+                    ? eta
+                    : filtered_ + (1 - std::exp(-dt / s_.filterTime)) * (eta - filtered_);
+    history_.push_back({t, filtered_});
+    while (history_.size() > 2 && history_[1].first <= t - delay_) history_.pop_front();
+    const double difference = delayedMeasurement(t - delay_) - target.targetElevation(t);
+    meanDifference_ += (1 - std::exp(-dt / s_.driftTime)) * (difference - meanDifference_);
+    const double u = -gain_ * (difference - meanDifference_) - xc_ / s_.driftTime;
+    ac_ = dt > 0 ? (u - uc_) / dt : 0;
+    uc_ = u;
+    started_ = true;
+}
+
+std::string ActiveAbsorption::describe() const {
+    std::ostringstream s;
+    s << "active absorption: gain " << gain_ << " 1/s ("
+      << (s_.period > 0 ? "omega/m1(kh) at T " + std::to_string(s_.period) + " s"
+                        : std::string("shallow water, sqrt(g/h)"))
+      << "), gauge " << s_.gaugeOffset << " m in front of the paddle (filter "
+      << s_.filterTime << " s + delay " << delay_ << " s), drift time " << s_.driftTime << " s";
+    return s.str();
+}
+
+std::string ActiveAbsorption::stateEntries() const {
+    std::ostringstream s;
+    s << "time " << exactNumber(time_) << ";\ndisplacement " << exactNumber(xc_)
+      << ";\nvelocity " << exactNumber(uc_) << ";\nacceleration " << exactNumber(ac_)
+      << ";\nfiltered " << exactNumber(filtered_) << ";\nmeanDifference "
+      << exactNumber(meanDifference_) << ";\nhistory (";
+    for (const auto& [t, e] : history_)
+        s << " " << exactNumber(t) << " " << exactNumber(e);
+    s << " );\n";
+    return s.str();
+}
+
+void ActiveAbsorption::restoreState(const Dictionary& d) {
+    d.checkKeywords({"time", "displacement", "velocity", "acceleration", "filtered",
+                     "meanDifference", "history"});
+    time_ = d.get<double>("time");
+    xc_ = d.get<double>("displacement");
+    uc_ = d.get<double>("velocity");
+    ac_ = d.get<double>("acceleration");
+    filtered_ = d.get<double>("filtered");
+    meanDifference_ = d.get<double>("meanDifference");
+    started_ = true;
+    const std::vector<double> h = d.get<std::vector<double>>("history");
+    if (h.size() % 2) d.fail("history", "needs pairs 't eta'");
+    history_.clear();
+    for (std::size_t k = 0; k + 1 < h.size(); k += 2) history_.push_back({h[k], h[k + 1]});
+}
+
+} // namespace nami

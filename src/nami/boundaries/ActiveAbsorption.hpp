@@ -1,0 +1,87 @@
+#pragma once
+// ActiveAbsorption: the piston absorbs the waves that come back to it (reflected by a
+// seawall, say) instead of re-reflecting them, as the AWAS systems of laboratory paddles
+// do. Linear shallow-water theory: a wave of elevation eta_R travelling toward the paddle
+// moves the water at u = -sqrt(g/h) eta_R, and a paddle that moves with it does not
+// reflect it. So the paddle's velocity is corrected by
+//     U_c(t) = -G [eta_measured(t) - eta_target(t)] - X_c(t) / driftTime,
+// with G = sqrt(g/h) in shallow water. Beyond it the piston's own transfer function says
+// G = omega / m1(kh) (Biesel; = sqrt(g/h) as kh -> 0): the gain is tuned to the waves'
+// period (the regular waves', or the record's peak), where a shallow-water gain would be
+// 13 % too high at kh = 1 and reflect 6 % by that alone. 'period 0' gives sqrt(g/h).
+// where eta_target is the elevation the paddle's own motion is meant to make at its face
+// (PaddleMotion::targetElevation) and X_c the correction's accumulated displacement,
+// relaxed so that the paddle does not drift off (with set-down, mean flow, ...).
+// The level is measured by a surface gauge that moves with the paddle, gaugeOffset in front
+// of its face (outside the wall's kernel support, where the sampled fraction is sound).
+// A wave travelling toward the paddle passes that gauge gaugeOffset/c earlier than the face
+// (c the phase speed at the tuning period, sqrt(g h) untuned): the record is delayed by that time, partly by a first-order low-pass
+// filter (time constant filterTime, whose lag at low frequency equals it) that keeps
+// particle-scale jitter of the sampled level out of the paddle's acceleration, the rest
+// by a short history buffer.
+// The slowly varying part of the difference (its running mean over driftTime) is not
+// absorbed: a bias of the sampled level, or wave set-down, would otherwise make the
+// paddle creep (a mean offset b moves it by sqrt(g/h) driftTime b).
+//   wavemaker { ...; activeAbsorption yes; }
+//   wavemaker { ...; activeAbsorption { gaugeOffset 0.1; driftTime 12.8; filterTime 0.03; period 1.6; } }
+// Its phase effect at the waves' frequency is 1/(omega driftTime): 2 % at 8 periods.
+#include "nami/boundaries/PaddleMotion.hpp"
+#include "nami/dictionary/Dictionary.hpp"
+#include "nami/measurement/SurfaceGauges.hpp"
+
+#include <deque>
+#include <string>
+#include <utility>
+
+namespace nami {
+
+struct ActiveAbsorptionSettings {
+    double depth = 0;           // still-water depth at the paddle [m]
+    double stillWaterLevel = 0; // z of the still surface [m]
+    double gaugeOffset = 0;     // gauge distance in front of the paddle face [m]
+    double driftTime = 10;      // [s]; default 8 wave periods (at least 5 s)
+    double filterTime = 0;      // [s]; <= the gauge-to-face travel time, default half of it
+    double period = 0;          // tuning period [s]; 0: shallow water
+    double g = 9.81;
+};
+
+// From 'activeAbsorption yes|no' or '{ gaugeOffset; driftTime; filterTime; period; }' in
+// 'wavemaker'; 'defaultOffset' and 'defaultPeriod' (the motion's) are used when not given.
+// False when it is off or absent. settings.depth and g must be set before.
+bool readActiveAbsorption(const Dictionary& wavemaker, double defaultOffset, double defaultPeriod,
+                          ActiveAbsorptionSettings& settings);
+
+// Gain G [1/s] and phase speed c [m/s] of the correction for the settings' period and depth.
+void absorptionGain(const ActiveAbsorptionSettings& settings, double& gain, double& speed);
+
+class ActiveAbsorption {
+public:
+    ActiveAbsorption(ActiveAbsorptionSettings settings, Kernel kernel, double rho0, double dx);
+
+    // After a step to time t (the correction's displacement advanced over it): measure the
+    // level in front of the face (x of the paddle's front particles) and set the
+    // correction velocity for the next step.
+    void update(const Particles& particles, double t, double faceX, const PaddleMotion& target);
+
+    // The correction at time t >= the last update's (velocity held over the step).
+    double displacement(double t) const { return xc_ + (t - time_) * uc_; }
+    double velocity() const { return uc_; }
+    double acceleration() const { return ac_; }
+    std::string describe() const;
+
+    // Restart state: entries for uniform/time and their reading back (exact).
+    std::string stateEntries() const;
+    void restoreState(const Dictionary& state);
+
+private:
+    ActiveAbsorptionSettings s_;
+    SurfaceGauges gauge_;
+    double gain_ = 0, speed_ = 0, delay_ = 0; // G [1/s], c [m/s]; gaugeOffset / c - filterTime [s]
+    double time_ = 0, xc_ = 0, uc_ = 0, ac_ = 0;
+    double filtered_ = 0, meanDifference_ = 0; // low-passed level; running mean of the difference
+    bool started_ = false;
+    std::deque<std::pair<double, double>> history_; // (t, filtered eta), the last 'delay_'
+    double delayedMeasurement(double t) const;
+};
+
+} // namespace nami
