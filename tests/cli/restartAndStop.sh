@@ -135,11 +135,14 @@ splitRun() {
     done
 }
 
-# 5. The wavemaker: a coarse verticalSeawall (moving paddle, gauges), stopped at 1.5 s and
-#    restarted, against its uninterrupted 3 s run: the paddle must pick up exactly.
+# 5. The wavemaker: a coarse verticalSeawall (moving paddle with active absorption, gauges),
+#    stopped at 1.5 s and restarted, against its uninterrupted 3 s run: the paddle, whose
+#    absorption correction is state (uniform/time's 'wavemaker'), must pick up exactly.
 wave="$work/wave"; coarseCopy verticalSeawall "$wave" 0.05
+grep -q '^ *activeAbsorption yes;' "$wave/constant/waveProperties" && ok || bad "wave: the tutorial no longer uses active absorption"
 (cd "$wave" && particleGen > log.particleGen 2>&1) || bad "wave: particleGen"
 splitRun wave "$wave" 1.5 3 2 2.5 3
+grep -q '^wavemaker' "$wave.restarted/1.5/uniform/time" && ok || bad "wave: no absorber state in 1.5/uniform/time"
 cmp -s <(merged "$wave" gauges surfaceElevation.dat) <(merged "$wave.restarted" gauges surfaceElevation.dat) \
     && ok || bad "wave: gauge records differ after the restart"
 

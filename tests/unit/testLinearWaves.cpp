@@ -34,6 +34,8 @@ TEST(LinearWaves, StandingWavePeriodsOfTheValidationTable) {
 TEST(LinearWaves, PistonTransferFunctionLimits) {
     EXPECT_NEAR(pistonTransfer(1e-3) / 1e-3, 1.0, 1e-3); // shallow: H/S -> kh
     EXPECT_NEAR(pistonTransfer(20.0), 2.0, 1e-9);        // deep: 2
+    EXPECT_EQ(pistonTransfer(1000.0), 2.0);              // no overflow for short waves
+    EXPECT_NEAR(pistonTransfer(19.999), 2.0, 1e-15);     // continuous where the limit takes over
     EXPECT_NEAR(pistonTransfer(1.0), 2 * (std::cosh(2.0) - 1) / (std::sinh(2.0) + 2), 1e-15);
     EXPECT_LT(ursellNumber(0.1, 3.24, 0.5), 26);
 }
@@ -112,4 +114,27 @@ TEST(PaddleMotion, TimeSeriesDisplacementAndVelocityFiles) {
                   std::string::npos)
             << e.what();
     }
+}
+
+TEST(PaddleMotion, TargetElevationOfATwoColumnTimeSeriesIsLinearTheorys) {
+    // 'X = S/2 sin(w t)' ramped in over 2 periods, 20 periods: without a third column the
+    // target elevation at the face (what absorption compares with) is m1 S/2 cos(w t), and
+    // finite at every time (the transfer function must not overflow for short waves).
+    const auto dir = std::filesystem::temp_directory_path() / "nami_paddle_target";
+    std::filesystem::create_directories(dir / "constant");
+    const double T = 1.6, w = 2 * M_PI / T, S = 0.1, h = 0.5;
+    {
+        std::ofstream x(dir / "constant" / "x.dat");
+        for (int i = 0; i <= 3200; ++i) {
+            const double t = 0.01 * i, r = t < 2 * T ? 0.5 * (1 - std::cos(M_PI * t / (2 * T))) : 1.0;
+            x << t << " " << r * 0.5 * S * std::sin(w * t) << "\n";
+        }
+    }
+    auto d = parseDictionary("type timeSeries; file \"x.dat\";", "constant/waveProperties");
+    auto m = readPaddleMotion(*d, h, dir.string());
+    const double m1 = pistonTransfer(waveNumber(w, h) * h);
+    EXPECT_NEAR(m->period(), T, 0.02);
+    for (double t = 0; t <= 32; t += 0.05) ASSERT_TRUE(std::isfinite(m->targetElevation(t))) << t;
+    for (double t = 8; t < 24; t += 0.137)
+        EXPECT_NEAR(m->targetElevation(t), m1 * 0.5 * S * std::cos(w * t), 0.02 * m1 * 0.5 * S) << t;
 }

@@ -36,24 +36,31 @@ TEST(Spectrum, RoundTripInDoublePrecision) {
 }
 
 TEST(PistonSpectrum, RegularMotionGivesBieselHeightAndPhase) {
-    // X = S/2 sin(w t) makes eta = m1 S/2 cos(w t - k d); the period fits the record exactly.
-    const double h = 0.5, T = 1.6, w = 2 * M_PI / T, S = 0.1, dt = 0.01, d = 2.0;
-    const std::size_t n = 1600; // 10 periods
+    // X = S/2 sin(w t) makes eta = m1 S/2 cos(w t - k d). The motion is ramped in and out
+    // over 2 periods (an abrupt start sends short, slow waves that would still be passing
+    // d = 2 m at mid-record); compared in the middle, where the ramps' waves have gone.
+    const double h = 0.5, T = 1.6, w = 2 * M_PI / T, S = 0.1, dt = 0.01, d = 2.0, ramp = 2 * T;
+    const std::size_t n = 3200; // 20 periods
     std::vector<double> X(n);
-    for (std::size_t i = 0; i < n; ++i) X[i] = 0.5 * S * std::sin(w * double(i) * dt);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double t = double(i) * dt, edge = std::min(t, double(n - 1) * dt - t);
+        const double r = edge < ramp ? 0.5 * (1 - std::cos(M_PI * edge / ramp)) : 1.0;
+        X[i] = r * 0.5 * S * std::sin(w * t);
+    }
     const double k = waveNumber(w, h), m1 = pistonTransfer(k * h);
-    // Zero padding makes the record's ends transients: compare well inside.
     const std::vector<double> eta = pistonElevation(X, dt, h, d, FrequencyBand{});
     double err = 0;
-    for (std::size_t i = 600; i < 1000; ++i)
+    for (std::size_t i = 1200; i < 2000; ++i) {
+        ASSERT_TRUE(std::isfinite(eta[i]));
         err = std::max(err, std::abs(eta[i] - m1 * 0.5 * S * std::cos(w * double(i) * dt - k * d)));
-    EXPECT_LT(err, 0.03 * m1 * 0.5 * S);
+    }
+    EXPECT_LT(err, 0.01 * m1 * 0.5 * S);
     // The inverse gives the motion back (within the band).
     const std::vector<double> X2 = pistonDisplacement(eta, dt, h, d, FrequencyBand{0.3, 3});
     err = 0;
-    for (std::size_t i = 600; i < 1000; ++i) err = std::max(err, std::abs(X2[i] - X[i]));
-    EXPECT_LT(err, 0.05 * 0.5 * S);
-    EXPECT_NEAR(peakFrequency(X, dt), 1 / T, 1e-9);
+    for (std::size_t i = 1200; i < 2000; ++i) err = std::max(err, std::abs(X2[i] - X[i]));
+    EXPECT_LT(err, 0.01 * 0.5 * S);
+    EXPECT_NEAR(peakFrequency(X, dt), 1 / T, 0.01);
 }
 
 TEST(PistonSpectrum, BandRemovesComponentsOutsideIt) {
@@ -66,8 +73,10 @@ TEST(PistonSpectrum, BandRemovesComponentsOutsideIt) {
     const auto X = pistonDisplacement(eta, dt, 0.5, 0.0, FrequencyBand{0.3, 1.5});
     const auto back = pistonElevation(X, dt, 0.5, 0.0, FrequencyBand{});
     double err = 0;
-    for (std::size_t i = 1000; i < 3000; ++i)
+    for (std::size_t i = 1000; i < 3000; ++i) {
+        ASSERT_TRUE(std::isfinite(back[i])); // (a NaN would pass the max below)
         err = std::max(err, std::abs(back[i] - 0.02 * std::cos(2 * M_PI * 0.6 * double(i) * dt)));
+    }
     EXPECT_LT(err, 0.002); // the 4 Hz part is gone, the 0.6 Hz part kept
 }
 

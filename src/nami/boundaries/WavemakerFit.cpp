@@ -10,13 +10,14 @@ namespace nami {
 
 namespace {
 
-// 0 at the record's ends, rising to 1 over 'taper' seconds (cosine).
-std::vector<double> taperWeights(const std::vector<double>& t, double taper) {
+// 0 at t.front() and at 'end' (and beyond it), rising to 1 over 'taper' seconds (cosine).
+std::vector<double> taperWeights(const std::vector<double>& t, double taper, double end) {
     std::vector<double> w(t.size(), 1.0);
-    if (t.empty() || taper <= 0) return w;
+    if (t.empty()) return w;
     for (std::size_t i = 0; i < t.size(); ++i) {
-        const double edge = std::min(t[i] - t.front(), t.back() - t[i]);
-        if (edge < taper) w[i] = 0.5 * (1 - std::cos(M_PI * edge / taper));
+        const double edge = std::min(t[i] - t.front(), end - t[i]);
+        if (edge <= 0) w[i] = 0;
+        else if (edge < taper) w[i] = 0.5 * (1 - std::cos(M_PI * edge / taper));
     }
     return w;
 }
@@ -53,7 +54,7 @@ TimeRecord uniformRecord(const TimeRecord& r) {
 PaddleSignal firstGuessPaddle(const TimeRecord& target, const WavemakerFitSettings& s) {
     const TimeRecord u = uniformRecord(target);
     const double dt = step(u.t);
-    const std::vector<double> w = taperWeights(u.t, s.taper);
+    const std::vector<double> w = taperWeights(u.t, s.taper, u.t.back());
     std::vector<double> eta(u.y.size());
     for (std::size_t i = 0; i < eta.size(); ++i) eta[i] = w[i] * u.y[i];
     std::vector<double> X = pistonDisplacement(eta, dt, s.depth, s.distance, s.band, s.g);
@@ -67,12 +68,15 @@ PaddleSignal correctedPaddle(const PaddleSignal& current, const TimeRecord& targ
     const std::size_t n = current.t.size();
     const std::vector<double> goal = resampleUniform(target.t, target.y, current.t.front(), dt, n);
     const std::vector<double> got = resampleUniform(computed.t, computed.y, current.t.front(), dt, n);
-    const std::vector<double> w = taperWeights(current.t, s.taper);
+    // Only where the run has a record: a shorter run corrects its own stretch.
+    const double end = std::min(current.t.back(), computed.t.back());
+    const std::vector<double> w = taperWeights(current.t, s.taper, end);
     std::vector<double> error(n);
     for (std::size_t i = 0; i < n; ++i) error[i] = w[i] * (goal[i] - got[i]);
     const std::vector<double> dX = pistonDisplacement(error, dt, s.depth, s.distance, s.band, s.g);
     std::vector<double> X = current.X;
-    for (std::size_t i = 0; i < n; ++i) X[i] += w[i] * dX[i];
+    // The correction is tapered like the error; beyond the run's end X stays as it was.
+    for (std::size_t i = 0; i < n; ++i) X[i] += s.relaxation * w[i] * dX[i];
     return signalFor(current.t, std::move(X), dt, s);
 }
 

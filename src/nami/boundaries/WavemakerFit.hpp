@@ -8,9 +8,10 @@
 //   not generated (long bound waves below it, bound harmonics above it: a linear paddle
 //   would make them as free waves). The record is tapered in and out (taper seconds) so
 //   that the paddle starts from rest.
-//   Correction: after a run, X <- X + L^-1 (eta_target - eta_computed), L^-1 the same
+//   Correction: after a run, X <- X + r L^-1 (eta_target - eta_computed), L^-1 the same
 //   linear inverse; this removes, iteration by iteration, what linear theory misses (the
-//   SPH flume's own dispersion and damping, non-linearity).
+//   SPH flume's own dispersion and damping, non-linearity); r <= 1 (relaxation) damps
+//   the overshoot where the flume responds more strongly than linear theory says.
 #include "nami/physics/PistonSpectrum.hpp"
 
 #include <vector>
@@ -26,6 +27,7 @@ struct WavemakerFitSettings {
     double distance = 0; // paddle face to gauge [m]
     FrequencyBand band;  // components the paddle generates [Hz]
     double taper = 0;    // cosine taper at both ends of the record [s]
+    double relaxation = 1; // fraction of the linear correction applied per iteration
     double g = 9.81;
 };
 

@@ -24,6 +24,8 @@ double waveNumber(double omega, double depth, double g) {
 }
 
 double pistonTransfer(double kh) {
+    // Deep water: 2 to round-off beyond kh = 20, where cosh and sinh would overflow later.
+    if (kh > 20) return 2.0;
     return 2 * (std::cosh(2 * kh) - 1) / (std::sinh(2 * kh) + 2 * kh);
 }
 

@@ -112,6 +112,8 @@ int main(int argc, char** argv) {
             "fLow", po::value<double>(), "lowest frequency generated [Hz] (default 0.5 f_peak)")(
             "fHigh", po::value<double>(), "highest frequency generated [Hz] (default 2 f_peak)")(
             "taper", po::value<double>(), "taper at both ends of the record [s] (default 2 / f_peak)")(
+            "relax", po::value<double>()->default_value(1.0),
+            "fraction of the linear correction applied (0 < relax <= 1)")(
             "from", po::value<double>(), "comparison window start [s] (default: after the taper)")(
             "to", po::value<double>(), "comparison window end [s] (default: before the end taper)")(
             "correct", "correct the paddle file from the last run's gauge record, unless that "
@@ -174,6 +176,9 @@ int main(int argc, char** argv) {
         s.band.high = cl.has("fHigh") ? cl.get<double>("fHigh") : 2 * fp;
         if (s.band.low >= s.band.high) throw nami::InputError("fitWavemaker: -fLow must be below -fHigh");
         s.taper = cl.has("taper") ? cl.get<double>("taper") : 2 / fp;
+        s.relaxation = cl.get<double>("relax");
+        if (s.relaxation <= 0 || s.relaxation > 1)
+            throw nami::InputError("fitWavemaker: -relax must be in (0, 1]");
         const double from = cl.has("from") ? cl.get<double>("from") : target.t.front() + s.taper;
         const double to = cl.has("to") ? cl.get<double>("to") : target.t.back() - s.taper;
         if (from >= to) throw nami::InputError("fitWavemaker: the comparison window is empty (-from, -to, -taper)");
@@ -191,7 +196,12 @@ int main(int argc, char** argv) {
             return 0;
         }
         const nami::TimeRecord computed = computedRecord(dir, foName.empty() ? "gauges" : foName, gauge);
-        const nami::RecordMismatch m = nami::compareRecords(target, computed, from, to);
+        // A run shorter than the record is compared (and corrects) over its own stretch.
+        const double runTo = std::min(to, computed.t.back() - s.taper);
+        if (runTo <= from)
+            throw nami::InputError("fitWavemaker: the run's record ends at " +
+                                   std::to_string(computed.t.back()) + " s, before the comparison window");
+        const nami::RecordMismatch m = nami::compareRecords(target, computed, from, runTo);
         const fs::path logPath = fs::path(dir) / "postProcessing/fitWavemaker/iterations.dat";
         int iteration = 1;
         if (fs::exists(logPath)) {
@@ -202,7 +212,7 @@ int main(int argc, char** argv) {
         char row[200];
         std::snprintf(row, sizeof row, "%d\t%.5f\t%.5f\t%.5f\t%+.5f\n", iteration, m.rmsOverStd,
                       m.targetMeanHeight, m.computedMeanHeight, m.heightError());
-        std::printf("# the run's record at %s against the target, %g <= t <= %g s\n", gauge.c_str(), from, to);
+        std::printf("# the run's record at %s against the target, %g <= t <= %g s\n", gauge.c_str(), from, runTo);
         std::printf("# iteration\trmsOverStd\tHmeanTarget\tHmeanComputed\theightError\n%s", row);
         fs::create_directories(logPath.parent_path());
         const bool fresh = !fs::exists(logPath);
