@@ -28,7 +28,7 @@ add_executable(physicsTests ${PHYSICS_SOURCES})
 target_link_libraries(physicsTests PRIVATE nami GTest::gtest GTest::gtest_main)
 target_compile_definitions(physicsTests PRIVATE NAMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NAMI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-add_dependencies(physicsTests countOvertopping sampleGauges waveStats)
+add_dependencies(physicsTests countOvertopping sampleGauges waveStats particleGen waveSPH fitWavemaker)
 gtest_discover_tests(physicsTests TEST_PREFIX "physics." DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1")
 
