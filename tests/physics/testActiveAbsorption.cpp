@@ -107,7 +107,7 @@ TEST(ActiveAbsorption, StationaryEnvelopeAndPaddleReflectionBelowTenPercent) {
     };
     const auto [kOn, arrivingOn] = paddleReflection(gOn);
     const auto [kOff, arrivingOff] = paddleReflection(gOff);
-    std::printf("paddle reflection (Goda-Suzuki, P1-P2, 56-62 s): on %.1f %% of %.4f m "
+    std::printf("paddle reflection (Goda-Suzuki, P1-P2, 56-62 s): on %.1f %% of H_m0 %.4f m "
                 "arriving, off %.1f %% of %.4f m\n",
                 100 * kOn, arrivingOn, 100 * kOff, arrivingOff);
     EXPECT_LT(kOn, 0.10);
