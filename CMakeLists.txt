@@ -18,6 +18,10 @@ if(NAMI_FUZZ)
   return()
 endif()
 
+# The pair loops gain about 20 % from this CPU's instruction set (FMA, AVX), measured on
+# the dam break (bench/README.md). A build for other machines turns it off.
+option(NAMI_NATIVE "Compile the library for the building machine's CPU (-march=native)" ON)
+
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath IOXML)

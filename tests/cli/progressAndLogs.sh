@@ -35,4 +35,11 @@ for app in sampleGauges countOvertopping; do
     grep -q "$app: 11/11 time folders (100 %)" pty.$app && ok || bad "$app shows no progress on a terminal: $(cat pty.$app)"
     cmp -s table.$app tty.$app && ok || bad "$app's table differs on a terminal (progress on stdout?)"
 done
+# Every application answers -help (and -version) with exit 0, even those with required
+# options (they used to refuse -help for the missing option).
+for app in waveSPH particleGen sampleGauges countOvertopping waveStats damBreakErrors oscillation \
+           fitWavemaker reflectionAnalysis dictCheck; do
+    $app -help > help.$app 2>&1 && head -1 help.$app | grep -q "^Usage: $app" && ok || bad "$app -help: $(head -2 help.$app)"
+    $app -version 2>&1 | grep -q "^$app (NamiSPH)" && ok || bad "$app -version fails"
+done
 finish

@@ -34,19 +34,20 @@ bool CommandLine::parse(int argc, char** argv) {
                       .style(style)
                       .run(),
                   values_);
+        // -help and -version answer before the required options are asked for.
+        if (values_.count("help")) {
+            std::cout << "Usage: " << application_ << " [OPTIONS]\n\n"
+                      << description_ << "\n\n"
+                      << options_ << "\n";
+            return false;
+        }
+        if (values_.count("version")) {
+            std::cout << application_ << " (NamiSPH) " << version() << "\n";
+            return false;
+        }
         po::notify(values_);
     } catch (const po::error& e) {
         throw InputError(application_ + ": " + e.what() + " (see " + application_ + " -help)");
-    }
-    if (values_.count("help")) {
-        std::cout << "Usage: " << application_ << " [OPTIONS]\n\n"
-                  << description_ << "\n\n"
-                  << options_ << "\n";
-        return false;
-    }
-    if (values_.count("version")) {
-        std::cout << application_ << " (NamiSPH) " << version() << "\n";
-        return false;
     }
     return true;
 }

@@ -4,6 +4,7 @@
 //   grad_a W_ab = (r_a - r_b) * gradFactor(|r_ab|)   (gradFactor = (dW/dr) / r)
 // References: Monaghan (1992) cubic spline; Wendland (1995) C2, 2-D normalisation
 // 7/(4 pi h^2) as in Dehnen & Aly (2012); Morris (1996) quintic spline 7/(478 pi h^2).
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <variant>
@@ -37,21 +38,22 @@ struct CubicSpline {
 struct WendlandC2 {
     static constexpr double supportFactor = 2.0;
     static constexpr const char* name = "wendlandC2";
-    double h, invH, sigma;
-    explicit WendlandC2(double h_) : h(h_), invH(1 / h_), sigma(7.0 / (4.0 * M_PI * h_ * h_)) {}
+    double h, invH, sigma, gradScale;
+    explicit WendlandC2(double h_)
+        : h(h_), invH(1 / h_), sigma(7.0 / (4.0 * M_PI * h_ * h_)),
+          gradScale(-5 * sigma * invH * invH) {}
     double radius() const { return supportFactor * h; }
+    // Without a branch (a = 0 from q = 2 on): pairs just outside the support, which the
+    // neighbour list's skin brings in, cost no mispredicted jump.
     double W(double r) const {
         const double q = r * invH;
-        if (q >= 2) return 0;
-        const double a = 1 - 0.5 * q;
+        const double a = std::max(1 - 0.5 * q, 0.0);
         return sigma * a * a * a * a * (2 * q + 1);
     }
     double gradFactor(double r) const {
         // dW/dq = -5 q (1 - q/2)^3 sigma, so (dW/dr)/r = -5 sigma (1 - q/2)^3 / h^2: no 1/r.
-        const double q = r * invH;
-        if (q >= 2) return 0;
-        const double a = 1 - 0.5 * q;
-        return -5 * sigma * a * a * a * invH * invH;
+        const double a = std::max(1 - 0.5 * r * invH, 0.0);
+        return gradScale * a * a * a;
     }
 };
 

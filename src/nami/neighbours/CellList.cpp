@@ -57,39 +57,62 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
     const auto& sorted = cells_.sorted();
     const int nx = cells_.nx(), nz = cells_.nz();
 
-    // Visits the neighbours of i; the same order in the counting and the filling pass.
-    auto visit = [&](int i, auto&& emit) {
+    // The neighbours of i, cell by cell in a fixed order, into buffer[0 .. returned count)
+    // as key(j); written without a branch on the distance (which the CPU cannot predict).
+    auto gather = [&](int i, std::vector<std::uint64_t>& buffer, auto&& key) {
         int ix, iz;
         cells_.cellCoords(x[i], z[i], ix, iz);
+        const int jz0 = std::max(iz - 1, 0), jz1 = std::min(iz + 1, nz - 1);
+        const int jx0 = std::max(ix - 1, 0), jx1 = std::min(ix + 1, nx - 1);
+        std::size_t candidates = 0;
+        for (int jz = jz0; jz <= jz1; ++jz)
+            candidates += cs[jz * nx + jx1 + 1] - cs[jz * nx + jx0];
+        if (buffer.size() < candidates) buffer.resize(2 * candidates);
         const bool iFluid = type[i] == 0;
-        for (int jz = std::max(iz - 1, 0); jz <= std::min(iz + 1, nz - 1); ++jz)
-            for (int jx = std::max(ix - 1, 0); jx <= std::min(ix + 1, nx - 1); ++jx) {
-                const int c = jz * nx + jx;
-                for (int k = cs[c]; k < cs[c + 1]; ++k) {
-                    const int j = sorted[k];
-                    if (j == i || (!iFluid && type[j] != 0)) continue;
-                    const double dx = x[i] - x[j], dz = z[i] - z[j];
-                    if (dx * dx + dz * dz < r2) emit(j);
-                }
-            }
-    };
-
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
+        const double xi = x[i], zi = z[i];
+        std::uint64_t* out = buffer.data();
         int count = 0;
-        visit(i, [&](int) { ++count; });
-        start_[i + 1] = count;
-    }
-    for (int i = 0; i < n; ++i)
-        start_[i + 1] += start_[i];
-    list_.resize(start_[n]);
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-        int k = start_[i];
-        visit(i, [&](int j) { list_[k++] = j; });
-        if (ids)
-            std::sort(list_.begin() + start_[i], list_.begin() + start_[i + 1],
-                      [&](int a, int b) { return (*ids)[a] < (*ids)[b]; });
+        for (int jz = jz0; jz <= jz1; ++jz) // a row's cells are consecutive in 'sorted'
+            for (int k = cs[jz * nx + jx0]; k < cs[jz * nx + jx1 + 1]; ++k) {
+                const int j = sorted[k];
+                const double dx = xi - x[j], dz = zi - z[j];
+                out[count] = key(j);
+                count += (dx * dx + dz * dz < r2) & (j != i) & (iFluid | (type[j] == 0));
+            }
+        return count;
+    };
+    // Id order: each neighbour as one 64-bit key (id, index), sorted without indirection;
+    // ids outside 32 bits (a foreign file's) are sorted through the ids themselves.
+    const bool keyed = ids && std::all_of(ids->begin(), ids->end(), [](std::int64_t id) {
+                           return id >= 0 && id <= std::int64_t(0xffffffffu);
+                       });
+    auto idKey = [&](int j) { return std::uint64_t((*ids)[j]) << 32 | std::uint32_t(j); };
+    auto plainKey = [](int j) { return std::uint64_t(std::uint32_t(j)); };
+
+    // Two visits per particle, counting then filling: the list is allocated once, at its
+    // size (no per-thread copies: memory per particle is what the issue counts).
+#pragma omp parallel
+    {
+        std::vector<std::uint64_t> keys;
+#pragma omp for schedule(static)
+        for (int i = 0; i < n; ++i)
+            start_[i + 1] = gather(i, keys, plainKey);
+#pragma omp single
+        {
+            for (int i = 0; i < n; ++i)
+                start_[i + 1] += start_[i];
+            list_.resize(start_[n]);
+        }
+#pragma omp for schedule(static)
+        for (int i = 0; i < n; ++i) {
+            const int count = keyed ? gather(i, keys, idKey) : gather(i, keys, plainKey);
+            if (keyed) std::sort(keys.begin(), keys.begin() + count);
+            int* row = list_.data() + start_[i];
+            for (int k = 0; k < count; ++k)
+                row[k] = int(keys[k] & 0xffffffffu);
+            if (ids && !keyed)
+                std::sort(row, row + count, [&](int a, int b) { return (*ids)[a] < (*ids)[b]; });
+        }
     }
 }
 

@@ -25,13 +25,4 @@ inline double artificialViscosity(double vDotR, double r2, double h, double cMea
     return (-alpha * cMean * mu + beta * mu * mu) / rhoMean;
 }
 
-// Density diffusion (Molteni & Colagrossi 2009) with the hydrostatic part removed
-// (Fourtakas et al. 2019), so that a stratified column at rest is left alone:
-// contribution to drho_a/dt, with rhoHydroBA = rho^H_b - rho^H_a.
-inline double densityDiffusion(double rhoa, double rhob, double rhoHydroBA, double r2, double F,
-                               double mb, double coefficient /* delta h c0 */, double h) {
-    return 2 * coefficient * (rhob - rhoa - rhoHydroBA) * (-F) * r2 / (r2 + 0.01 * h * h) * mb /
-           rhob;
-}
-
 } // namespace nami

@@ -86,35 +86,41 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
                            const InteractionParams& prm, const ParticleFactors& f,
                            std::vector<double>& ax, std::vector<double>& az) {
     const int n = int(pa.size());
-    const auto& start = nl.start();
-    const auto& list = nl.list();
+    const int* __restrict start = nl.start().data();
+    const int* __restrict list = nl.list().data();
+    const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
+    const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
+    const double *__restrict p = pa.p.data(), *__restrict m = pa.m.data();
+    const double *__restrict rho = pa.rho.data(), *__restrict invRho = f.invRho.data();
+    const double* __restrict pOverRho2 = f.pOverRho2.data();
+    const double* __restrict c = f.soundSpeed.data();
+    const int* __restrict type = pa.type.data();
     const double h = kernel.h;
     const bool viscous = prm.alpha > 0 || prm.beta > 0;
     double maxA2 = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : maxA2)
     for (int a = 0; a < n; ++a) {
-        if (pa.type[a] != 0) {
+        if (type[a] != 0) {
             ax[a] = az[a] = 0;
             continue;
         }
-        const double xa = pa.x[a], za = pa.z[a], pA = pa.p[a], rhoA = pa.rho[a];
-        const double invRhoA = f.invRho[a], pOverRho2A = f.pOverRho2[a];
-        const double cA = viscous ? f.soundSpeed[a] : 0;
+        const double xa = x[a], za = z[a], pA = p[a], rhoA = rho[a];
+        const double invRhoA = invRho[a], pOverRho2A = pOverRho2[a];
+        const double cA = viscous ? c[a] : 0;
         double sx = 0, sz = 0;
         for (int k = start[a]; k < start[a + 1]; ++k) {
             const int b = list[k];
-            const double dx = xa - pa.x[b], dz = za - pa.z[b];
+            const double dx = xa - x[b], dz = za - z[b];
             const double r2 = dx * dx + dz * dz;
             const double F = kernel.gradFactor(std::sqrt(r2));
-            double P =
-                pressureTerm<M>(pA, invRhoA, pOverRho2A, pa.p[b], f.invRho[b], f.pOverRho2[b]);
-            if (viscous && pa.type[b] == 0) {
-                const double vDotR = (pa.vx[a] - pa.vx[b]) * dx + (pa.vz[a] - pa.vz[b]) * dz;
-                const double cMean = 0.5 * (cA + f.soundSpeed[b]);
-                P += artificialViscosity(vDotR, r2, h, cMean, 0.5 * (rhoA + pa.rho[b]), prm.alpha,
+            double P = pressureTerm<M>(pA, invRhoA, pOverRho2A, p[b], invRho[b], pOverRho2[b]);
+            if (viscous && type[b] == 0) {
+                const double vDotR = (vx[a] - vx[b]) * dx + (vz[a] - vz[b]) * dz;
+                const double cMean = 0.5 * (cA + c[b]);
+                P += artificialViscosity(vDotR, r2, h, cMean, 0.5 * (rhoA + rho[b]), prm.alpha,
                                          prm.beta);
             }
-            const double s = pa.m[b] * P * F;
+            const double s = m[b] * P * F;
             sx += s * dx;
             sz += s * dz;
         }
@@ -125,51 +131,71 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
     return std::sqrt(maxA2);
 }
 
-// rho / c^2 of each particle: the hydrostatic density gradient is -g rho / c^2.
-inline void updateDensityOverSoundSpeed2(const Particles& pa, const TaitEos& eos,
-                                         std::vector<double>& out) {
-    const int n = int(pa.size());
-    out.resize(pa.size());
+// Per-particle inputs of the density pass: the diffusion's weight m/rho (0 for walls: the
+// diffusion acts between fluid particles only), and rho / c^2 (the hydrostatic density
+// gradient is -g rho / c^2).
+struct DensityRateFactors {
+    std::vector<double> diffusionWeight, rhoOverC2;
+    void update(const Particles& pa, const TaitEos& eos) {
+        const int n = int(pa.size());
+        diffusionWeight.resize(pa.size()), rhoOverC2.resize(pa.size());
 #pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-        const double c = eos.soundSpeed(pa.rho[i]);
-        out[i] = pa.rho[i] / (c * c);
+        for (int i = 0; i < n; ++i) {
+            const double c = eos.soundSpeed(pa.rho[i]);
+            rhoOverC2[i] = pa.rho[i] / (c * c);
+            diffusionWeight[i] = pa.type[i] == 0 ? pa.m[i] / pa.rho[i] : 0.0;
+        }
     }
-}
+};
 
 // Density rate of fluid particles, with the velocities currently in 'pa':
 //   D_a = sum_b m_b (v_a - v_b) . grad_a W_ab  (+ density diffusion, fluid pairs).
 // The hydrostatic density difference removed from the diffusion is the local one,
 //   rho^H_b - rho^H_a = g (z_a - z_b) (rho/c^2)_mean,
 // exact to first order at any depth and antisymmetric in a, b (mass is conserved).
-template <class K>
+// Diffusion is a separate instantiation, so the pure scheme's loop carries none of it.
+template <class K, bool Diffusion>
 void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& kernel,
-                        const InteractionParams& prm, const std::vector<double>& rhoOverC2,
+                        const InteractionParams& prm, const DensityRateFactors& f,
                         std::vector<double>& D) {
     const int n = int(pa.size());
-    const auto& start = nl.start();
-    const auto& list = nl.list();
+    const int* __restrict start = nl.start().data();
+    const int* __restrict list = nl.list().data();
+    const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
+    const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
+    const double *__restrict m = pa.m.data(), *__restrict rho = pa.rho.data();
+    const double* __restrict weight = f.diffusionWeight.data();
+    const double* __restrict rhoOverC2 = f.rhoOverC2.data();
+    const int* __restrict type = pa.type.data();
     const double h = kernel.h;
-    const double g = -prm.g.z;
+    const double halfG = -0.5 * prm.g.z;
+    const double twoCoefficient = 2 * prm.diffusion; // 2 delta h c0
+    const double eps2 = 0.01 * h * h;
 #pragma omp parallel for schedule(dynamic, 256)
     for (int a = 0; a < n; ++a) {
-        if (pa.type[a] != 0) {
+        if (type[a] != 0) {
             D[a] = 0;
             continue;
         }
-        const double xa = pa.x[a], za = pa.z[a], vxa = pa.vx[a], vza = pa.vz[a], rhoA = pa.rho[a];
+        const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], rhoA = rho[a];
+        const double rhoOverC2A = Diffusion ? rhoOverC2[a] : 0;
         double sum = 0;
         for (int k = start[a]; k < start[a + 1]; ++k) {
             const int b = list[k];
-            const double dx = xa - pa.x[b], dz = za - pa.z[b];
+            const double dx = xa - x[b], dz = za - z[b];
             const double r2 = dx * dx + dz * dz;
             const double F = kernel.gradFactor(std::sqrt(r2));
-            sum += pa.m[b] * ((vxa - pa.vx[b]) * dx + (vza - pa.vz[b]) * dz) * F;
-            if (prm.diffusion > 0 && pa.type[b] == 0) {
-                const double rhoHydroBA = g * dz * 0.5 * (rhoOverC2[a] + rhoOverC2[b]);
-                sum +=
-                    densityDiffusion(rhoA, pa.rho[b], rhoHydroBA, r2, F, pa.m[b], prm.diffusion, h);
+            double term = m[b] * ((vxa - vx[b]) * dx + (vza - vz[b]) * dz);
+            if constexpr (Diffusion) {
+                // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
+                // et al. 2019), so a stratified column at rest is left alone:
+                //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b
+                // (the wall's weight 0 leaves walls out without a branch).
+                const double rhoHydroBA = halfG * dz * (rhoOverC2A + rhoOverC2[b]);
+                term -= twoCoefficient * (rho[b] - rhoA - rhoHydroBA) * r2 / (r2 + eps2) *
+                        weight[b];
             }
+            sum += term * F;
         }
         D[a] = sum;
     }

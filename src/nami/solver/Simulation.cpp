@@ -1,5 +1,6 @@
 #include "nami/solver/Simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <sstream>
@@ -129,9 +130,17 @@ void Simulation::interact(bool forces, bool density) {
 }
 
 void Simulation::densityRate() {
-    if (prm_.diffusion > 0) updateDensityOverSoundSpeed2(pa_, prm_.eos, rhoOverC2_);
-    std::visit([&](const auto& k) { computeDensityRate(pa_, nl_, k, prm_, rhoOverC2_, D_); },
-               kernel_);
+    const bool diffusion = prm_.diffusion > 0;
+    if (diffusion) densityFactors_.update(pa_, prm_.eos);
+    std::visit(
+        [&](const auto& k) {
+            using K = std::decay_t<decltype(k)>;
+            if (diffusion)
+                computeDensityRate<K, true>(pa_, nl_, k, prm_, densityFactors_, D_);
+            else
+                computeDensityRate<K, false>(pa_, nl_, k, prm_, densityFactors_, D_);
+        },
+        kernel_);
 }
 
 void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference,

@@ -100,7 +100,7 @@ private:
     Particles pa_;
     NeighbourList nl_;
     std::vector<double> ax_, az_, D_;
-    std::vector<double> rhoOverC2_; // for the hydrostatic part of density diffusion
+    DensityRateFactors densityFactors_;
     ParticleFactors factors_;
     void densityRate();
     std::vector<double> wallAx_, wallAz_;            // accelerations of moving walls (empty: fixed)
