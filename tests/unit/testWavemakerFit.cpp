@@ -44,8 +44,12 @@ TEST(WavemakerFit, CorrectionsConvergeOnAModelFlume) {
         const RecordMismatch m = compareRecords(target, got, 4.0, 21.8);
         std::printf("model flume, run %d: RMS/std %.2f %%, height error %+.2f %%\n", k + 1,
                     100 * m.rmsOverStd, 100 * m.heightError());
-        if (k == 0) EXPECT_GT(m.rmsOverStd, 0.1);
-        if (k == 1) EXPECT_LT(m.rmsOverStd, previous / 3);
+        if (k == 0) {
+            EXPECT_GT(m.rmsOverStd, 0.1);
+        }
+        if (k == 1) {
+            EXPECT_LT(m.rmsOverStd, previous / 3);
+        }
         EXPECT_LT(m.rmsOverStd, previous);
         previous = m.rmsOverStd;
         if (k == 3) {
@@ -67,4 +71,23 @@ TEST(WavemakerFit, ComparisonOfARecordWithItselfAndWithAShiftedCopy) {
     const RecordMismatch more = compareRecords(a, b, 2, 18);
     EXPECT_NEAR(more.rmsOverStd, 0.1, 1e-3); // 10 % more everywhere: RMS/std = 0.1
     EXPECT_NEAR(more.heightError(), 0.1, 1e-3);
+}
+
+// A 0.2 mm ripple on a bichromatic group adds zero crossings where the group's waves are
+// small (its nodes); the comparison takes the computed height of each of the target's waves,
+// so the mean height is off by no more than the ripple's own range (< 2 %), where a count of
+// the computed record's own crossings would split waves and pull the mean down.
+TEST(WavemakerFit, ARippleAtAGroupsNodeDoesNotSplitAWave) {
+    TimeRecord target, computed;
+    for (int i = 0; i <= 3000; ++i) {
+        const double t = 0.01 * i;
+        const double eta = 0.02 * (std::sin(2 * M_PI * t / 1.1) + std::sin(2 * M_PI * t / 1.3));
+        target.t.push_back(t), target.y.push_back(eta);
+        computed.t.push_back(t), computed.y.push_back(eta + 0.0002 * std::sin(2 * M_PI * 8 * t));
+    }
+    const RecordMismatch m = compareRecords(target, computed, 2, 28);
+    std::printf("group with a ripple: %d target waves, %d computed crossings-waves, height error "
+                "%+.2f %%\n", m.targetWaves, m.computedWaves, 100 * m.heightError());
+    EXPECT_GT(m.computedWaves, m.targetWaves) << "the ripple added no crossing: the test shows nothing";
+    EXPECT_LT(std::abs(m.heightError()), 0.02);
 }

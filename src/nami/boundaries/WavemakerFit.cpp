@@ -3,6 +3,7 @@
 #include "nami/measurement/WaveStatistics.hpp"
 #include "nami/physics/Spectrum.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -98,9 +99,18 @@ RecordMismatch compareRecords(const TimeRecord& target, const TimeRecord& comput
     const double mean = sum / double(n), var = sum2 / double(n) - mean * mean;
     m.rmsOverStd = std::sqrt(err2 / double(n)) / std::sqrt(std::max(var, 1e-300));
     const WaveStatistics a = zeroCrossingStatistics(target.t, target.y, from, to);
-    const WaveStatistics b = zeroCrossingStatistics(computed.t, computed.y, from, to);
     m.targetMeanHeight = a.meanHeight, m.targetWaves = a.waves;
-    m.computedMeanHeight = b.meanHeight, m.computedWaves = b.waves;
+    m.computedWaves = zeroCrossingStatistics(computed.t, computed.y, from, to).waves;
+    // Each target wave's range in the computed record (on the target's uniform samples).
+    double heights = 0;
+    for (std::size_t w = 0; w + 1 < a.crossings.size(); ++w) {
+        double hi = -1e300, lo = 1e300;
+        for (std::size_t i = 0; i < u.t.size(); ++i)
+            if (u.t[i] >= a.crossings[w] && u.t[i] < a.crossings[w + 1])
+                hi = std::max(hi, c[i]), lo = std::min(lo, c[i]);
+        if (hi >= lo) heights += hi - lo;
+    }
+    m.computedMeanHeight = a.waves > 0 ? heights / a.waves : 0;
     return m;
 }
 

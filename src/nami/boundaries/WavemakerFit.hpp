@@ -47,7 +47,12 @@ PaddleSignal correctedPaddle(const PaddleSignal& current, const TimeRecord& targ
                              const TimeRecord& computed, const WavemakerFitSettings& settings);
 
 // How well a computed record follows the target over from <= t <= to: RMS of the
-// difference over the target's standard deviation, and the mean (zero-up-crossing) heights.
+// difference over the target's standard deviation, and the mean heights of the target's
+// waves (zero-up-crossing) in both records: the computed record's height of each target
+// wave is its crest-to-trough range between that wave's crossings. Wave by wave, so that
+// a ripple that crosses the mean level once more in the computed record (at a wave
+// group's node, where the waves are small) does not split a wave and pull the mean down.
+// computedWaves counts the computed record's own zero-up-crossing waves, for reference.
 struct RecordMismatch {
     double rmsOverStd = 0, targetMeanHeight = 0, computedMeanHeight = 0;
     int targetWaves = 0, computedWaves = 0;

@@ -31,6 +31,7 @@ WaveStatistics zeroCrossingStatistics(const std::vector<double>& t, const std::v
         s.heights.push_back(hi - lo);
         s.periods.push_back(crossTime[c] - crossTime[c - 1]);
     }
+    s.crossings = crossTime;
     s.waves = int(s.heights.size());
     if (s.waves == 0) return s;
     s.meanHeight = std::accumulate(s.heights.begin(), s.heights.end(), 0.0) / s.waves;

@@ -12,6 +12,7 @@ struct WaveStatistics {
     double meanHeight = 0, significantHeight = 0, maxHeight = 0; // H_mean, H_1/3, H_max
     double meanPeriod = 0, meanLevel = 0;
     std::vector<double> heights, periods; // each wave, in order
+    std::vector<double> crossings;        // the crossing times; wave k lies between k and k+1
 };
 
 // Samples with from <= t <= to; crossings are interpolated linearly between samples.
