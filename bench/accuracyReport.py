@@ -17,9 +17,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-SCHEMES = ["paper", "paperDiffusion", "standard"]
+SCHEMES = ["paper", "paperDiffusion", "paperViscous", "standard"]
 STYLE = {"paper": ("tab:blue", "o"), "paperDiffusion": ("tab:green", "s"),
-         "standard": ("tab:red", "^")}
+         "paperViscous": ("tab:purple", "D"), "standard": ("tab:red", "^")}
 # Per case: (metric, label, how it is read as an error: abs or as is), in table order.
 CASES = {
     "damBreak": ("Dam break (1 m x 2 m column, 5 m tank, 0.8 s) against Martin & Moyce (1952)",
@@ -115,6 +115,7 @@ def plot(case, rows, outdir):
 
 def main():
     path, outdir, mode, total, cores, jobs = sys.argv[1:7]
+    note = sys.argv[7] if len(sys.argv) > 7 else ""  # how the rows were gathered, if merged
     rows = read(path)
     cpu = "unknown CPU"
     try:
@@ -132,7 +133,7 @@ def main():
            "Wall times are one thread's, with the other runs beside it; errors are measured "
            "against numbers from outside the code (see `bench/accuracy`'s header). "
            "`unstable@t` means the run stopped itself there (the instability check); its "
-           "errors are not measured.", ""]
+           "errors are not measured." + (f" {note}" if note else ""), ""]
     for case in CASES:
         crow = [r for r in rows if r["case"] == case]
         if not crow:

@@ -49,6 +49,7 @@ compare() {
         n=$((n+1))
         cmp -s "$ref/$t/particles.vtu" "$run/$t/particles.vtu" || { diffs=$((diffs+1)); echo "  $what: $t/particles.vtu differs"; }
         cmp -s "$ref/$t/uniform/time" "$run/$t/uniform/time" || { diffs=$((diffs+1)); echo "  $what: $t/uniform/time differs"; }
+        cmp -s "$ref/$t/uniform/neighbourOrigin" "$run/$t/uniform/neighbourOrigin" || { diffs=$((diffs+1)); echo "  $what: $t/uniform/neighbourOrigin differs"; }
     done
     [ "$n" -gt 0 ] && [ "$diffs" -eq 0 ] && ok || bad "$what: $diffs of $n time folders after t = $from differ from the uninterrupted run"
     local fo file
@@ -76,6 +77,21 @@ sed -i 's/^endTime .*/endTime         0.25;/' "$run/system/controlDict"
 sed -i 's/^endTime .*/endTime         0.5;/' "$run/system/controlDict"
 restartToEnd "$run" || bad "restart from 0.25"
 compare "$run" 0.25 "restart at endTime 0.25"
+
+# 1b. A damaged uniform/neighbourOrigin (where the restart rebuilds its neighbour list from)
+#     stops the restart with the file's name; the folder is left as it was.
+run="$work/badOrigin"; cp -r "$base" "$run"
+sed -i 's/^endTime .*/endTime         0.1;/' "$run/system/controlDict"
+(cd "$run" && waveSPH > log 2>&1) || bad "badOrigin: first run"
+origin="$run/0.1/uniform/neighbourOrigin"
+[ -s "$origin" ] && ok || bad "badOrigin: no 0.1/uniform/neighbourOrigin written"
+truncate -s -7 "$origin"; before=$(md5sum "$run/0.1/particles.vtu" "$origin")
+sed -i 's/^endTime .*/endTime         0.2;/; s/^startFrom .*/startFrom       latestTime;/' "$run/system/controlDict"
+(cd "$run" && waveSPH > log.bad 2> err.bad); rc=$?
+[ "$rc" != 0 ] && grep -q "0.1/uniform/neighbourOrigin: .*damaged" "$run/err.bad" && ok \
+    || bad "badOrigin: exit $rc, stderr: $(cat "$run/err.bad")"
+[ "$(md5sum "$run/0.1/particles.vtu" "$origin")" = "$before" ] && [ ! -d "$run/0.2" ] && ok \
+    || bad "badOrigin: the failed restart changed the case"
 
 # 2. Signals: stop mid-run, complete folder, exit code; then restart.
 for sig in INT TERM; do

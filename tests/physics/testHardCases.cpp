@@ -2,8 +2,9 @@
 // through a wall, an exact particle ledger, a bounded energy budget and a pressure field
 // free of checkerboard noise (RMS of the noise measure below rho0 g dx, the pressure step
 // between two rows of particles at rest: see measurement/PressureNoise.hpp). The cases
-// use the stabilised paper scheme (density diffusion delta 0.1), as the breaking
-// tutorials do; the pure scheme's behaviour on the dam break is printed beside it.
+// use the stabilised paper scheme (density diffusion delta 0.1, and for the violent impact
+// artificial viscosity alpha 0.05), as the breaking tutorials do; the pure scheme's
+// behaviour on the dam break is printed beside it.
 #include "HardCaseChecks.hpp"
 
 #include "nami/measurement/WaveStatistics.hpp"
@@ -31,14 +32,14 @@ void expectSound(const test::HardCaseCheck& c, double endTime) {
 
 // The violent dam break of Colagrossi & Landrini (2003): a column H = 0.6 m high, 2H wide,
 // in a 5.33 H tank: the surge hits the far wall, runs up it, overturns and plunges back,
-// to t sqrt(g/H) = 8, at H / dx = 15, 30, 60 (tutorials/damBreakImpact). Asserted: it runs
-// to its end at every resolution, nothing non-finite, the ledger exact; energy: the column
-// can give up at most its potential energy above the flat final state (0.225 m deep),
-// 1,325 J/m: the run must not gain more than 1 % of that, must lose some, and must lose
-// less as dx halves (numerical dissipation converging). Printed, NOT asserted, because
-// they do not hold yet (issue #8 stays open): no particle through a wall (at H / 30 one
-// splash particle gets 4 dx into the far wall's 4 layers) and the pressure noise below
-// rho0 g dx (the impacts' noise is 15-80 rho0 g dx here).
+// to t sqrt(g/H) = 8, at H / dx = 15, 30, 60 (tutorials/damBreakImpact: density diffusion
+// and artificial viscosity alpha 0.05, without which a splash particle gets through the far
+// wall's 4 layers at H / 30). Asserted: it runs to its end at every resolution, nothing
+// non-finite, no particle through a wall, the ledger exact; energy: the column can give up
+// at most its potential energy above the flat final state (0.225 m deep), 1,325 J/m: the
+// run must not gain more than 1 % of that, must lose some, and must lose less as dx halves
+// (numerical dissipation converging). Printed, NOT asserted, because it does not hold yet
+// (issue #8 stays open): the pressure noise below rho0 g dx (the impacts' is 3-10 rho0 g dx).
 TEST(HardCases, DamBreakImpactAndOverturningAtThreeResolutions) {
     const double available = 1000 * 9.81 * (1.2 * 0.6 * 0.3 - 3.2 * 0.225 * 0.225 / 2);
     double previousEnd = 0;
@@ -48,11 +49,11 @@ TEST(HardCases, DamBreakImpactAndOverturningAtThreeResolutions) {
                               {{"constant/geometryDict", "dx", dx}});
         const test::HardCaseCheck c = test::inspectRun(dir);
         test::printCheck(std::string("damBreakImpact dx ") + dx, c);
-        std::printf("damBreakImpact dx %s, not asserted: %s particle through a wall, pressure "
-                    "noise %s rho0 g dx (worst %.0f Pa, at the end %.0f Pa)\n",
-                    dx, c.throughWalls ? "SOME" : "no", c.worstNoise < c.rho0gdx ? "below" : "ABOVE",
-                    c.worstNoise, c.endNoise);
+        std::printf("damBreakImpact dx %s, not asserted: pressure noise %s rho0 g dx (worst %.0f "
+                    "Pa, at the end %.0f Pa)\n",
+                    dx, c.worstNoise < c.rho0gdx ? "below" : "ABOVE", c.worstNoise, c.endNoise);
         expectRanSound(c, 1.98);
+        EXPECT_EQ(c.throughWalls, 0u) << "fluid particle-snapshots past the wall layers";
         EXPECT_LT(c.energyMax - c.energyStart, 0.01 * available) << "energy gained";
         EXPECT_LT(c.energyEnd, c.energyStart) << "a breaking flow must dissipate";
         EXPECT_GT(c.energyEnd, previousEnd) << "dissipation grew as dx was halved";
@@ -65,7 +66,8 @@ TEST(HardCases, DamBreakImpactAndOverturningAtThreeResolutions) {
         std::ifstream in(dir + "/system/sphSchemes");
         std::string line, text;
         while (std::getline(in, line))
-            if (line.rfind("densityDiffusion", 0) != 0) text += line + "\n";
+            if (line.rfind("densityDiffusion", 0) != 0 && line.rfind("artificialViscosity", 0) != 0)
+                text += line + "\n";
         in.close();
         std::ofstream(dir + "/system/sphSchemes") << text;
     }

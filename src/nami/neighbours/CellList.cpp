@@ -47,8 +47,7 @@ int CellList::cellOf(double px, double pz) const {
 }
 
 void NeighbourList::build(const std::vector<double>& x, const std::vector<double>& z,
-                          const std::vector<int>& type, double radius,
-                          const std::vector<std::int64_t>* ids) {
+                          const std::vector<int>& type, double radius) {
     const int n = int(x.size());
     cells_.build(x, z, radius);
     start_.assign(n + 1, 0);
@@ -57,9 +56,10 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
     const auto& sorted = cells_.sorted();
     const int nx = cells_.nx(), nz = cells_.nz();
 
-    // The neighbours of i, cell by cell in a fixed order, into buffer[0 .. returned count)
-    // as key(j); written without a branch on the distance (which the CPU cannot predict).
-    auto gather = [&](int i, std::vector<std::uint64_t>& buffer, auto&& key) {
+    // The neighbours of i, cell by cell in a fixed order, into buffer[0 .. returned count);
+    // written without a branch on the distance (which the CPU cannot predict): every
+    // candidate is stored, the count advances only for a neighbour.
+    auto gather = [&](int i, std::vector<int>& buffer) {
         int ix, iz;
         cells_.cellCoords(x[i], z[i], ix, iz);
         const int jz0 = std::max(iz - 1, 0), jz1 = std::min(iz + 1, nz - 1);
@@ -70,48 +70,43 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
         if (buffer.size() < candidates) buffer.resize(2 * candidates);
         const bool iFluid = type[i] == 0;
         const double xi = x[i], zi = z[i];
-        std::uint64_t* out = buffer.data();
+        int* out = buffer.data();
         int count = 0;
         for (int jz = jz0; jz <= jz1; ++jz) // a row's cells are consecutive in 'sorted'
             for (int k = cs[jz * nx + jx0]; k < cs[jz * nx + jx1 + 1]; ++k) {
                 const int j = sorted[k];
                 const double dx = xi - x[j], dz = zi - z[j];
-                out[count] = key(j);
+                out[count] = j;
                 count += (dx * dx + dz * dz < r2) & (j != i) & (iFluid | (type[j] == 0));
             }
         return count;
     };
-    // Id order: each neighbour as one 64-bit key (id, index), sorted without indirection;
-    // ids outside 32 bits (a foreign file's) are sorted through the ids themselves.
-    const bool keyed = ids && std::all_of(ids->begin(), ids->end(), [](std::int64_t id) {
-                           return id >= 0 && id <= std::int64_t(0xffffffffu);
-                       });
-    auto idKey = [&](int j) { return std::uint64_t((*ids)[j]) << 32 | std::uint32_t(j); };
-    auto plainKey = [](int j) { return std::uint64_t(std::uint32_t(j)); };
 
     // Two visits per particle, counting then filling: the list is allocated once, at its
     // size (no per-thread copies: memory per particle is what the issue counts).
 #pragma omp parallel
     {
-        std::vector<std::uint64_t> keys;
+        std::vector<int> buffer;
 #pragma omp for schedule(static)
         for (int i = 0; i < n; ++i)
-            start_[i + 1] = gather(i, keys, plainKey);
+            start_[i + 1] = gather(i, buffer);
 #pragma omp single
         {
             for (int i = 0; i < n; ++i)
                 start_[i + 1] += start_[i];
-            list_.resize(start_[n]);
+            // Grown by 1/16 when it must grow: resize() alone would double the capacity
+            // (the list is most of the memory, and a rebuild often needs a few more pairs).
+            const std::size_t pairs = std::size_t(start_[n]);
+            if (pairs > list_.capacity()) {
+                std::vector<int>().swap(list_);
+                list_.reserve(pairs + pairs / 16);
+            }
+            list_.resize(pairs);
         }
 #pragma omp for schedule(static)
         for (int i = 0; i < n; ++i) {
-            const int count = keyed ? gather(i, keys, idKey) : gather(i, keys, plainKey);
-            if (keyed) std::sort(keys.begin(), keys.begin() + count);
-            int* row = list_.data() + start_[i];
-            for (int k = 0; k < count; ++k)
-                row[k] = int(keys[k] & 0xffffffffu);
-            if (ids && !keyed)
-                std::sort(row, row + count, [&](int a, int b) { return (*ids)[a] < (*ids)[b]; });
+            const int count = gather(i, buffer);
+            std::copy(buffer.begin(), buffer.begin() + count, list_.begin() + start_[i]);
         }
     }
 }

@@ -27,14 +27,13 @@ private:
 
 // NeighbourList: for each particle, the particles within 'radius' (compressed rows).
 // Pairs between two non-fluid particles are left out: no physics needs them.
-// With 'ids', each particle's neighbours are ordered by id: every sum over neighbours is
-// then taken in the same order whatever the particles' order in memory and whenever the
-// list was built, so results do not depend on sorting, threads or restarts (bit for bit).
+// Each row lists its neighbours cell by cell (cells in index order) and, within a cell, in
+// memory order: a fixed function of the positions and of the particles' order in memory,
+// whatever the thread count (Simulation keeps memory in (cell, id) order, see there).
 class NeighbourList {
 public:
     void build(const std::vector<double>& x, const std::vector<double>& z,
-               const std::vector<int>& type, double radius,
-               const std::vector<std::int64_t>* ids = nullptr);
+               const std::vector<int>& type, double radius);
     // Neighbours of i: list()[start()[i] .. start()[i+1]).
     const std::vector<int>& start() const { return start_; }
     const std::vector<int>& list() const { return list_; }

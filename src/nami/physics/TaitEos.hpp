@@ -7,14 +7,33 @@ namespace nami {
 
 struct TaitEos {
     double rho0 = 1000, c0 = 30, gamma = 7, B = rho0 * c0 * c0 / gamma;
+    // gamma a whole odd number (7, as nearly always): the powers of pressure() and
+    // soundSpeed() by multiplication, a few times cheaper than std::pow (0 = use pow).
+    int wholeGamma = 7;
 
     TaitEos() = default;
     TaitEos(double rho0_, double c0_, double gamma_)
-        : rho0(rho0_), c0(c0_), gamma(gamma_), B(rho0_ * c0_ * c0_ / gamma_) {}
+        : rho0(rho0_), c0(c0_), gamma(gamma_), B(rho0_ * c0_ * c0_ / gamma_),
+          wholeGamma(gamma_ >= 1 && gamma_ <= 15 && gamma_ == std::floor(gamma_) &&
+                             int(gamma_) % 2 == 1
+                         ? int(gamma_)
+                         : 0) {}
 
-    double pressure(double rho) const { return B * (std::pow(rho / rho0, gamma) - 1); }
+    double pressure(double rho) const {
+        const double x = rho / rho0;
+        return B * ((wholeGamma ? wholePower(x, wholeGamma) : std::pow(x, gamma)) - 1);
+    }
     double density(double p) const { return rho0 * std::pow(1 + p / B, 1 / gamma); }
-    double soundSpeed(double rho) const { return c0 * std::pow(rho / rho0, 0.5 * (gamma - 1)); }
+    double soundSpeed(double rho) const {
+        const double x = rho / rho0;
+        return c0 * (wholeGamma ? wholePower(x, (wholeGamma - 1) / 2) : std::pow(x, 0.5 * (gamma - 1)));
+    }
+    static double wholePower(double x, int n) { // x^n, n >= 0, by squaring
+        double r = 1;
+        for (; n; n >>= 1, x *= x)
+            if (n & 1) r *= x;
+        return r;
+    }
 
     // Internal energy per unit mass, e(rho0) = 0: de = (p / rho^2) drho integrated.
     double internalEnergy(double rho) const {

@@ -27,14 +27,13 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
         if (!pa_.isFluid(i))
             x0 = std::min(x0, pa_.x[i]), x1 = std::max(x1, pa_.x[i]), z0 = std::min(z0, pa_.z[i]);
     if (x1 >= x0) domainX0_ = x0 - margin, domainX1_ = x1 + margin, domainZ0_ = z0 - margin;
-    refreshNeighbours(true); // sorted as a restart from this state would sort it
+    refreshNeighbours();   // sorted as a restart from this state sorts it
     interact(true, false);   // accelerations of the initial state, for the first time step
 }
 
-// One pass: neighbours at the current positions, pressures, then forces and/or density rate.
 // Rebuilds the neighbour list when some particle has moved more than skin/2 since the last
 // build (then no pair within the kernel radius can be missing from the list).
-void Simulation::refreshNeighbours(bool allowSort) {
+void Simulation::refreshNeighbours() {
     if (listValid_) {
         const int n = int(pa_.size());
         double maxMove2 = 0;
@@ -45,18 +44,26 @@ void Simulation::refreshNeighbours(bool allowSort) {
         }
         if (4 * maxMove2 < skin_ * skin_) return;
     }
-    if (allowSort) sortByCell();
-    nl_.build(pa_.x, pa_.z, pa_.type, kernelRadius(kernel_) + skin_, &pa_.id);
-    xBuild_ = pa_.x;
-    zBuild_ = pa_.z;
-    listValid_ = true;
+    buildNeighbours(pa_.x, pa_.z);
 }
 
-// Particles in cell order, so that neighbours are neighbours in memory too.
-void Simulation::sortByCell() {
+// The list from positions (xFrom, zFrom), in memory order: the particles are first sorted
+// by their cells there, so that neighbours are neighbours in memory too, and within a
+// cell by id. The order, the list's rows and so the order of every sum over neighbours
+// are then a function of (xFrom, zFrom) and the ids alone, not of the order memory had:
+// a restarted run that builds from the same origin (NeighbourOrigin) sums as this one.
+void Simulation::buildNeighbours(std::vector<double> xFrom, std::vector<double> zFrom) {
+    const double radius = kernelRadius(kernel_) + skin_;
     CellList cells;
-    cells.build(pa_.x, pa_.z, kernelRadius(kernel_) + skin_);
+    cells.build(xFrom, zFrom, radius);
     std::vector<std::size_t> order(cells.sorted().begin(), cells.sorted().end());
+    const auto& cs = cells.cellStart();
+    const int nCells = int(cs.size()) - 1;
+    const std::int64_t* id = pa_.id.data();
+#pragma omp parallel for schedule(dynamic, 256)
+    for (int c = 0; c < nCells; ++c)
+        std::sort(order.begin() + cs[c], order.begin() + cs[c + 1],
+                  [id](std::size_t a, std::size_t b) { return id[a] < id[b]; });
     pa_.permute(order);
     auto apply = [&](std::vector<double>& v) {
         if (v.size() != order.size()) return;
@@ -65,10 +72,45 @@ void Simulation::sortByCell() {
             out[k] = v[order[k]];
         v.swap(out);
     };
-    apply(restX_), apply(vx0_), apply(vz0_), apply(rho0_), apply(wallAx_), apply(wallAz_);
+    // Everything kept per particle, so that a rebuild may come at any pass of a step.
+    apply(restX_), apply(vx0_), apply(vz0_), apply(rho0_), apply(x0_), apply(z0_);
+    apply(wallAx_), apply(wallAz_), apply(ax_), apply(az_), apply(D_);
+    apply(xFrom), apply(zFrom);
     paddleIndex_.clear();
     for (std::size_t i = 0; i < pa_.size(); ++i)
         if (pa_.type[i] == int(ParticleType::Paddle)) paddleIndex_.push_back(int(i));
+    nl_.build(xFrom, zFrom, pa_.type, radius);
+    xBuild_.swap(xFrom);
+    zBuild_.swap(zFrom);
+    listValid_ = true;
+}
+
+NeighbourOrigin Simulation::neighbourOrigin() const {
+    NeighbourOrigin o;
+    if (!listValid_ || xBuild_.size() != pa_.size()) return o; // rebuilt from the positions
+    o.id = pa_.id, o.x = xBuild_, o.z = zBuild_;
+    return o;
+}
+
+std::string Simulation::restoreNeighbourOrigin(const NeighbourOrigin& o) {
+    if (o.size() == 0) return ""; // the constructor built from the positions, as it should
+    if (o.size() != pa_.size())
+        return "holds " + std::to_string(o.size()) + " particles, the state " +
+               std::to_string(pa_.size());
+    std::unordered_map<std::int64_t, std::size_t> at;
+    at.reserve(o.size());
+    for (std::size_t k = 0; k < o.size(); ++k)
+        at.emplace(o.id[k], k);
+    std::vector<double> xFrom(pa_.size()), zFrom(pa_.size());
+    for (std::size_t i = 0; i < pa_.size(); ++i) {
+        const auto it = at.find(pa_.id[i]);
+        if (it == at.end()) return "has no particle id " + std::to_string(pa_.id[i]);
+        xFrom[i] = o.x[it->second], zFrom[i] = o.z[it->second];
+    }
+    // An origin farther than skin/2 from the positions is safe: the next pass's check
+    // rebuilds from the positions, as the uninterrupted run did at that step.
+    buildNeighbours(std::move(xFrom), std::move(zFrom));
+    return "";
 }
 
 void Simulation::removeOvertopped(const std::vector<char>& remove) {
@@ -109,7 +151,7 @@ Simulation::Ledger Simulation::ledger() const {
 }
 
 void Simulation::interact(bool forces, bool density) {
-    refreshNeighbours(false);
+    refreshNeighbours();
     updateFluidPressure(pa_, prm_.eos);
     std::visit(
         [&](const auto& k) {
@@ -196,7 +238,7 @@ void Simulation::movePaddle(double t) {
 
 void Simulation::step(double dt) {
     movePaddle(time_);
-    refreshNeighbours(true); // the only place particles may be reordered
+    refreshNeighbours();
     switch (settings_.scheme.integrator) {
     case IntegratorKind::SymplecticEuler:
         symplecticEuler(dt);

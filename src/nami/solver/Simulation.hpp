@@ -10,6 +10,7 @@
 #include "nami/physics/SchemeSettings.hpp"
 #include "nami/physics/TaitEos.hpp"
 #include "nami/solver/Interactions.hpp"
+#include "nami/solver/NeighbourOrigin.hpp"
 
 #include <memory>
 #include <string>
@@ -70,9 +71,13 @@ public:
     void step(double dt);
     // Called when the state is written: the verlet integrator restarts its sequence with an
     // Euler step, as a run restarted from the written state must (it has no v^{n-1}).
-    // (Neighbour sums are taken in id order, so the list's age and the particles' order in
-    // memory do not change results: restarts are bit-identical.)
     void markRestartPoint() { verletCount_ = 0; }
+    // Where the neighbour list was built from (empty: to be rebuilt from the positions), for
+    // the time folder; a restarted run restores it, so its list and every sum over
+    // neighbours are the uninterrupted run's: restarts are bit-identical.
+    NeighbourOrigin neighbourOrigin() const;
+    // "" when restored, else what does not fit this state (for the caller's message).
+    std::string restoreNeighbourOrigin(const NeighbourOrigin& origin);
     // Largest fluid acceleration of the last force pass (it limits the next step).
     double maxAcceleration() const { return maxAcc_; }
     void setMaxAcceleration(double a) { maxAcc_ = a; }
@@ -114,13 +119,13 @@ private:
     double faceRest_ = 0;       // rest x of the paddle's front particles
     std::unique_ptr<ActiveAbsorption> absorber_;
     // Verlet list: neighbours within radius + skin, rebuilt when a particle has moved
-    // skin/2 since the last build; particles are sorted by cell at each rebuild.
+    // skin/2 since the last build; particles are sorted by (cell, id) at each rebuild.
     double skin_ = 0;
     bool listValid_ = false;
     std::vector<double> xBuild_, zBuild_;
     std::size_t initialFluid_ = 0, overtopped_ = 0;
-    void refreshNeighbours(bool allowSort);
-    void sortByCell();
+    void refreshNeighbours();
+    void buildNeighbours(std::vector<double> xFrom, std::vector<double> zFrom);
     DampingZone damping_;
     void movePaddle(double t);
     long verletCount_ = 0;

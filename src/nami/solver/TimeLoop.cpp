@@ -48,10 +48,12 @@ struct Schedule {
 // as written once particles.vtu is there), then the ParaView index. Each file atomically.
 // Particles are written in id order: the same state gives the same file, whatever their
 // order in memory.
-void writeTime(const std::string& caseDir, const Particles& particles, const RestartState& state) {
+void writeTime(const std::string& caseDir, const Particles& particles, const RestartState& state,
+               const NeighbourOrigin& origin) {
     const std::string dir = caseDir + "/" + timeName(state.time);
     std::filesystem::create_directories(dir);
     writeRestartState(dir, state);
+    writeNeighbourOrigin(dir, origin);
     std::vector<std::size_t> byId(particles.size());
     std::iota(byId.begin(), byId.end(), std::size_t(0));
     std::sort(byId.begin(), byId.end(),
@@ -235,6 +237,23 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     }
     const std::string wavemakerText = setUpWaveBoundaries(
         caseDir, sim, depth, ctl, paddleReference, haveState ? &saved : nullptr, fluid.rho0);
+    if (restart) { // the neighbour list as the uninterrupted run had it (bit-identical sums)
+        NeighbourOrigin origin;
+        if (readNeighbourOrigin(startDir, origin)) {
+            const std::string misfit = sim.restoreNeighbourOrigin(origin);
+            if (!misfit.empty())
+                throw InputError(startDir + "/uniform/neighbourOrigin: " + misfit +
+                                 ": it was not written with this folder's particles; remove it "
+                                 "to restart without it (the run then matches an uninterrupted "
+                                 "one to round-off only)");
+        } else {
+            std::fprintf(stderr,
+                         "Warning: %s has no uniform/neighbourOrigin: the neighbour list is "
+                         "rebuilt from the positions, so the run matches an uninterrupted one "
+                         "to round-off only\n",
+                         startDir.c_str());
+        }
+    }
 
     FunctionObjectContext ctx{caseDir, t0, s.dx, fluid.rho0, s.scheme.h, s.scheme.kernel};
     {
@@ -314,7 +333,7 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     double lastWritten = restart ? t0 : -1e300;
     auto writeNow = [&] {
         const RestartState st = captureState(sim, step, functions);
-        writeTime(caseDir, sim.particles(), st);
+        writeTime(caseDir, sim.particles(), st, sim.neighbourOrigin());
         sim.markRestartPoint();
         lastWritten = t;
         const Simulation::Ledger l = sim.ledger();
@@ -328,7 +347,8 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     auto failUnstable = [&](const std::string& what, const std::string& hint) {
         // The start state is on disk already: never rewrite the case's initial folder.
         const bool atStart = lastGoodState.step == (restart ? info.step : 0);
-        if (!atStart) writeTime(caseDir, lastGood, lastGoodState);
+        // (an empty origin: a restart from there builds its list from the positions)
+        if (!atStart) writeTime(caseDir, lastGood, lastGoodState, NeighbourOrigin{});
         char msg[1400];
         std::snprintf(msg, sizeof msg,
                       "unstable at t = %.6g s (step %ld, dt %.3g s): %s. Last good state "
