@@ -24,14 +24,12 @@ TEST(NeighbourOrigin, RoundTripIsExact) {
     const std::string dir = freshDir("neighbourOrigin_roundTrip");
     NeighbourOrigin o;
     for (int i = 0; i < 100; ++i) {
-        o.id.push_back(7 * i + (i % 3) * 1000000007LL);
         o.x.push_back(std::nextafter(0.1 * i, 1e9)); // digits a text format would round
         o.z.push_back(-1.0 / (i + 3));
     }
     writeNeighbourOrigin(dir, o);
     NeighbourOrigin back;
     ASSERT_TRUE(readNeighbourOrigin(dir, back));
-    EXPECT_EQ(back.id, o.id);
     EXPECT_EQ(back.x, o.x); // exact: bit for bit
     EXPECT_EQ(back.z, o.z);
 
@@ -44,7 +42,7 @@ TEST(NeighbourOrigin, RoundTripIsExact) {
 TEST(NeighbourOrigin, DamagedFileIsNamed) {
     const std::string dir = freshDir("neighbourOrigin_damaged");
     NeighbourOrigin o;
-    o.id = {1, 2, 3}, o.x = {0.1, 0.2, 0.3}, o.z = {1, 2, 3};
+    o.x = {0.1, 0.2, 0.3}, o.z = {1, 2, 3};
     writeNeighbourOrigin(dir, o);
     const std::string path = dir + "/uniform/neighbourOrigin";
     std::filesystem::resize_file(path, std::filesystem::file_size(path) - 5); // truncated

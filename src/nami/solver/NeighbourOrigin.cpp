@@ -10,7 +10,7 @@
 namespace nami {
 
 namespace {
-const char* const magic = "NamiSPH neighbourOrigin 1";
+const char* const magic = "NamiSPH neighbourOrigin 2";
 }
 
 void writeNeighbourOrigin(const std::string& timeDir, const NeighbourOrigin& o) {
@@ -19,7 +19,6 @@ void writeNeighbourOrigin(const std::string& timeDir, const NeighbourOrigin& o) 
         std::ofstream out(tmp, std::ios::binary);
         out << magic << ' ' << o.size() << '\n';
         for (std::size_t i = 0; i < o.size(); ++i) {
-            out.write(reinterpret_cast<const char*>(&o.id[i]), sizeof(std::int64_t));
             out.write(reinterpret_cast<const char*>(&o.x[i]), sizeof(double));
             out.write(reinterpret_cast<const char*>(&o.z[i]), sizeof(double));
         }
@@ -41,15 +40,14 @@ bool readNeighbourOrigin(const std::string& timeDir, NeighbourOrigin& o) {
         throw InputError(path + ":1: not a neighbour-origin file (expected '" + magic +
                          " <count>'); remove it to restart without it");
     const auto records = std::size_t(count);
-    const auto expected = header.size() + 1 + records * (sizeof(std::int64_t) + 2 * sizeof(double));
+    const auto expected = header.size() + 1 + records * 2 * sizeof(double);
     if (std::filesystem::file_size(path) != expected)
         throw InputError(path + ": size " + std::to_string(std::filesystem::file_size(path)) +
                          " bytes, the header's " + std::to_string(records) + " particles need " +
                          std::to_string(expected) + ": the file is damaged; remove it to restart "
                          "without it");
-    o.id.resize(records), o.x.resize(records), o.z.resize(records);
+    o.x.resize(records), o.z.resize(records);
     for (std::size_t i = 0; i < records; ++i) {
-        in.read(reinterpret_cast<char*>(&o.id[i]), sizeof(std::int64_t));
         in.read(reinterpret_cast<char*>(&o.x[i]), sizeof(double));
         in.read(reinterpret_cast<char*>(&o.z[i]), sizeof(double));
     }

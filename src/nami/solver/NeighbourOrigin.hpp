@@ -5,9 +5,10 @@
 // a run restarted from a time folder rebuilds the list from them, so it continues bit for
 // bit as the uninterrupted run, whenever the folder was written (a scheduled write, a
 // signal, a writeNow request). Binary (exact): a text line
-//   NamiSPH neighbourOrigin 1 <count>
-// then <count> records of (int64 id, double x, double z) in this machine's byte order.
-// A count of 0 says the list was to be rebuilt from the particles' own positions.
+//   NamiSPH neighbourOrigin 2 <count>
+// then <count> records of (double x, double z) in this machine's byte order, one per
+// particle in ascending id order (the order of particles.vtu beside it). A count of 0 says
+// the list was to be rebuilt from the particles' own positions.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,9 +16,8 @@
 namespace nami {
 
 struct NeighbourOrigin {
-    std::vector<std::int64_t> id;
-    std::vector<double> x, z;
-    std::size_t size() const { return id.size(); }
+    std::vector<double> x, z; // in ascending id order
+    std::size_t size() const { return x.size(); }
 };
 
 // Written atomically into <timeDir>/uniform/.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <unordered_map>
 #include <sstream>
 
@@ -85,10 +86,20 @@ void Simulation::buildNeighbours(std::vector<double> xFrom, std::vector<double> 
     listValid_ = true;
 }
 
+// The particles' indices in ascending id order (the order of the files a time folder holds).
+std::vector<std::size_t> Simulation::idOrder() const {
+    std::vector<std::size_t> order(pa_.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return pa_.id[a] < pa_.id[b]; });
+    return order;
+}
+
 NeighbourOrigin Simulation::neighbourOrigin() const {
     NeighbourOrigin o;
     if (!listValid_ || xBuild_.size() != pa_.size()) return o; // rebuilt from the positions
-    o.id = pa_.id, o.x = xBuild_, o.z = zBuild_;
+    for (const std::size_t i : idOrder())
+        o.x.push_back(xBuild_[i]), o.z.push_back(zBuild_[i]);
     return o;
 }
 
@@ -97,16 +108,10 @@ std::string Simulation::restoreNeighbourOrigin(const NeighbourOrigin& o) {
     if (o.size() != pa_.size())
         return "holds " + std::to_string(o.size()) + " particles, the state " +
                std::to_string(pa_.size());
-    std::unordered_map<std::int64_t, std::size_t> at;
-    at.reserve(o.size());
-    for (std::size_t k = 0; k < o.size(); ++k)
-        at.emplace(o.id[k], k);
     std::vector<double> xFrom(pa_.size()), zFrom(pa_.size());
-    for (std::size_t i = 0; i < pa_.size(); ++i) {
-        const auto it = at.find(pa_.id[i]);
-        if (it == at.end()) return "has no particle id " + std::to_string(pa_.id[i]);
-        xFrom[i] = o.x[it->second], zFrom[i] = o.z[it->second];
-    }
+    const std::vector<std::size_t> order = idOrder();
+    for (std::size_t k = 0; k < order.size(); ++k)
+        xFrom[order[k]] = o.x[k], zFrom[order[k]] = o.z[k];
     // An origin farther than skin/2 from the positions is safe: the next pass's check
     // rebuilds from the positions, as the uninterrupted run did at that step.
     buildNeighbours(std::move(xFrom), std::move(zFrom));
