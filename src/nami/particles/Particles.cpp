@@ -1,6 +1,7 @@
 #include "nami/particles/Particles.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 namespace nami {
 
@@ -37,6 +38,13 @@ void Particles::permute(const std::vector<std::size_t>& order) {
     applyOrder(x, order), applyOrder(z, order), applyOrder(vx, order), applyOrder(vz, order),
         applyOrder(rho, order), applyOrder(p, order), applyOrder(m, order), applyOrder(type, order),
         applyOrder(id, order);
+}
+
+std::vector<std::size_t> Particles::idOrder() const {
+    std::vector<std::size_t> order(size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+    return order;
 }
 
 } // namespace nami

@@ -31,6 +31,9 @@ struct Particles {
     // Reorders every array by 'order' (new index k holds old particle order[k]); an
     // order listing only some particles keeps just those (compaction).
     void permute(const std::vector<std::size_t>& order);
+    // The indices in ascending id order: the order of the particle files a time folder
+    // holds, whatever the order in memory.
+    std::vector<std::size_t> idOrder() const;
 };
 
 } // namespace nami

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <unordered_map>
 #include <sstream>
 
@@ -86,19 +85,10 @@ void Simulation::buildNeighbours(std::vector<double> xFrom, std::vector<double> 
     listValid_ = true;
 }
 
-// The particles' indices in ascending id order (the order of the files a time folder holds).
-std::vector<std::size_t> Simulation::idOrder() const {
-    std::vector<std::size_t> order(pa_.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return pa_.id[a] < pa_.id[b]; });
-    return order;
-}
-
 NeighbourOrigin Simulation::neighbourOrigin() const {
     NeighbourOrigin o;
     if (!listValid_ || xBuild_.size() != pa_.size()) return o; // rebuilt from the positions
-    for (const std::size_t i : idOrder())
+    for (const std::size_t i : pa_.idOrder())
         o.x.push_back(xBuild_[i]), o.z.push_back(zBuild_[i]);
     return o;
 }
@@ -109,7 +99,7 @@ std::string Simulation::restoreNeighbourOrigin(const NeighbourOrigin& o) {
         return "holds " + std::to_string(o.size()) + " particles, the state " +
                std::to_string(pa_.size());
     std::vector<double> xFrom(pa_.size()), zFrom(pa_.size());
-    const std::vector<std::size_t> order = idOrder();
+    const std::vector<std::size_t> order = pa_.idOrder();
     for (std::size_t k = 0; k < order.size(); ++k)
         xFrom[order[k]] = o.x[k], zFrom[order[k]] = o.z[k];
     // An origin farther than skin/2 from the positions is safe: the next pass's check

@@ -126,7 +126,6 @@ private:
     std::size_t initialFluid_ = 0, overtopped_ = 0;
     void refreshNeighbours();
     void buildNeighbours(std::vector<double> xFrom, std::vector<double> zFrom);
-    std::vector<std::size_t> idOrder() const;
     DampingZone damping_;
     void movePaddle(double t);
     long verletCount_ = 0;

@@ -54,12 +54,8 @@ void writeTime(const std::string& caseDir, const Particles& particles, const Res
     std::filesystem::create_directories(dir);
     writeRestartState(dir, state);
     writeNeighbourOrigin(dir, origin);
-    std::vector<std::size_t> byId(particles.size());
-    std::iota(byId.begin(), byId.end(), std::size_t(0));
-    std::sort(byId.begin(), byId.end(),
-              [&](std::size_t a, std::size_t b) { return particles.id[a] < particles.id[b]; });
     Particles sorted = particles;
-    sorted.permute(byId);
+    sorted.permute(particles.idOrder());
     writeParticlesVtu(dir + "/particles.vtu", sorted, {state.time, state.step});
     writePvdIndex(caseDir);
 }
