@@ -4,9 +4,11 @@
 // 128 + signal); 'stopAt writeNow;' edited into the controlDict does so with exit 0.
 #include "nami/core/CommandLine.hpp"
 #include "nami/core/InputError.hpp"
+#include "nami/core/MemoryPolicy.hpp"
 #include "nami/solver/TimeLoop.hpp"
 
 int main(int argc, char** argv) {
+    nami::useSystemMemoryForLargeArrays();
     return nami::runGuarded("waveSPH", [&] {
         nami::CommandLine cl("waveSPH",
                              "Weakly-compressible SPH wave flume solver (2-D, x-z plane).");

@@ -242,7 +242,7 @@ GeneratedCase generateParticles(const Dictionary& g, const Dictionary& fluidProp
                 near.cellCoords(pa.x[k], pa.z[k], ix, iz);
                 for (int jz = std::max(iz - 1, 0); jz <= std::min(iz + 1, near.nz() - 1) && !covered; ++jz)
                     for (int jx = std::max(ix - 1, 0); jx <= std::min(ix + 1, near.nx() - 1); ++jx) {
-                        const int c = jz * near.nx() + jx;
+                        const int c = near.cellIndex(jx, jz);
                         for (int q = near.cellStart()[c]; q < near.cellStart()[c + 1]; ++q) {
                             const int f = near.sorted()[q];
                             if (std::hypot(fx[f] - pa.x[k], fz[f] - pa.z[k]) < 0.6 * dx) covered = true;

@@ -22,12 +22,13 @@ namespace nami {
 
 namespace {
 
-vtkNew<vtkDoubleArray> scalarArray(const char* name, const std::vector<double>& v) {
+template <class Index>
+vtkNew<vtkDoubleArray> scalarArray(const char* name, const std::vector<double>& v, Index index) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);
     a->SetNumberOfValues(vtkIdType(v.size()));
-    for (size_t i = 0; i < v.size(); ++i)
-        a->SetValue(vtkIdType(i), v[i]);
+    for (size_t k = 0; k < v.size(); ++k)
+        a->SetValue(vtkIdType(k), v[index(k)]);
     return a;
 }
 
@@ -43,15 +44,21 @@ vtkDataArray* requireArray(vtkUnstructuredGrid* grid, const char* name, int comp
 
 } // namespace
 
-void writeParticlesVtu(const std::string& path, const Particles& pa, const ParticleFileInfo& info) {
+void writeParticlesVtu(const std::string& path, const Particles& pa, const ParticleFileInfo& info,
+                       const std::vector<std::size_t>* order) {
     const vtkIdType n = vtkIdType(pa.size());
+    if (order && order->size() != pa.size())
+        throw std::logic_error("writeParticlesVtu: the order does not list every particle");
+    const auto index = [order](std::size_t k) { return order ? (*order)[k] : k; };
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     points->SetNumberOfPoints(n);
-    for (vtkIdType i = 0; i < n; ++i)
-        points->SetPoint(i, pa.x[i], 0.0, pa.z[i]);
+    for (vtkIdType k = 0; k < n; ++k)
+        points->SetPoint(k, pa.x[index(k)], 0.0, pa.z[index(k)]);
 
+    // One vertex cell per particle, in 32-bit storage (half VTK's default's memory).
     vtkNew<vtkCellArray> cells;
+    cells->Use32BitStorage();
     cells->AllocateExact(n, n);
     for (vtkIdType i = 0; i < n; ++i)
         cells->InsertNextCell(1, &i);
@@ -70,18 +77,19 @@ void writeParticlesVtu(const std::string& path, const Particles& pa, const Parti
     velocity->SetName("velocity");
     velocity->SetNumberOfComponents(3);
     velocity->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i) {
-        id->SetValue(i, pa.id[i]);
-        type->SetValue(i, pa.type[i]);
-        velocity->SetTuple3(i, pa.vx[i], 0.0, pa.vz[i]);
+    for (vtkIdType k = 0; k < n; ++k) {
+        const std::size_t i = index(std::size_t(k));
+        id->SetValue(k, pa.id[i]);
+        type->SetValue(k, pa.type[i]);
+        velocity->SetTuple3(k, pa.vx[i], 0.0, pa.vz[i]);
     }
     vtkPointData* pd = grid->GetPointData();
     pd->AddArray(id);
     pd->AddArray(type);
     pd->AddArray(velocity);
-    pd->AddArray(scalarArray("pressure", pa.p));
-    pd->AddArray(scalarArray("density", pa.rho));
-    pd->AddArray(scalarArray("mass", pa.m));
+    pd->AddArray(scalarArray("pressure", pa.p, index));
+    pd->AddArray(scalarArray("density", pa.rho, index));
+    pd->AddArray(scalarArray("mass", pa.m, index));
 
     vtkNew<vtkDoubleArray> timeValue;
     timeValue->SetName("TimeValue");

@@ -7,14 +7,21 @@
 
 namespace nami {
 
-PressureNoise measurePressureNoise(const Particles& pa, const Kernel& kernel, double spacing) {
+PressureNoise measurePressureNoise(const Particles& particles, const Kernel& kernel,
+                                   double spacing) {
     PressureNoise out;
-    if (pa.size() == 0) return out;
+    if (particles.size() == 0) return out;
     const double radius = kernelRadius(kernel), stencil2 = 2.25 * spacing * spacing;
+    // A copy in cell order, as the neighbour list needs (within a cell the given order:
+    // each row's sum runs as it would over the particles as given).
+    Particles pa = particles;
+    {
+        CellList cells;
+        cells.build(pa.x, pa.z, radius);
+        pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
+    }
     NeighbourList nl;
     nl.build(pa.x, pa.z, pa.type, radius);
-    const auto& start = nl.start();
-    const auto& list = nl.list();
     double sum2 = 0;
     std::visit(
         [&](const auto& k) {
@@ -24,8 +31,8 @@ PressureNoise measurePressureNoise(const Particles& pa, const Kernel& kernel, do
                 double support = pa.m[a] / pa.rho[a] * k.W(0);
                 double s0 = 0, sx = 0, sz = 0, sxx = 0, sxz = 0, szz = 0;
                 double sp = 0, spx = 0, spz = 0;
-                for (int n = start[a]; n < start[a + 1]; ++n) {
-                    const int b = list[n];
+                for (int n = nl.start()[a]; n < nl.start()[a + 1]; ++n) {
+                    const int b = int(a) + nl.offsets()[std::size_t(n)];
                     const double dx = pa.x[b] - pa.x[a], dz = pa.z[b] - pa.z[a];
                     const double w = pa.m[b] / pa.rho[b] * k.W(std::hypot(dx, dz));
                     support += w;

@@ -87,7 +87,7 @@ SurfaceGauges::elevations(const Particles& pa,
         double sum = 0;
         for (int jz = std::max(iz - 1, 0); jz <= std::min(iz + 1, cells.nz() - 1); ++jz)
             for (int jx = std::max(ix - 1, 0); jx <= std::min(ix + 1, cells.nx() - 1); ++jx) {
-                const int c = jz * cells.nx() + jx;
+                const int c = cells.cellIndex(jx, jz);
                 for (int k = cs[c]; k < cs[c + 1]; ++k) {
                     const int j = sorted[k];
                     const double r = std::hypot(px - fx[j], pz - fz[j]);

@@ -1,7 +1,11 @@
 #include "nami/neighbours/CellList.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace nami {
 
@@ -20,19 +24,20 @@ void CellList::build(const std::vector<double>& x, const std::vector<double>& z,
     invSize_ = 1.0 / cellSize;
     nx_ = int((*xmax - x0_) * invSize_) + 1;
     nz_ = int((*zmax - z0_) * invSize_) + 1;
+    columnMajor_ = nz_ <= nx_;
     const int cells = nx_ * nz_;
-    cellIndex_.resize(n);
+    std::vector<int> cellIndex(n);
     cellStart_.assign(cells + 1, 0);
     for (int i = 0; i < n; ++i) {
-        cellIndex_[i] = cellOf(x[i], z[i]);
-        ++cellStart_[cellIndex_[i] + 1];
+        cellIndex[i] = cellOf(x[i], z[i]);
+        ++cellStart_[cellIndex[i] + 1];
     }
     for (int c = 0; c < cells; ++c)
         cellStart_[c + 1] += cellStart_[c];
     sorted_.resize(n);
     std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
     for (int i = 0; i < n; ++i)
-        sorted_[fill[cellIndex_[i]]++] = i;
+        sorted_[fill[cellIndex[i]]++] = i;
 }
 
 void CellList::cellCoords(double px, double pz, int& ix, int& iz) const {
@@ -43,40 +48,61 @@ void CellList::cellCoords(double px, double pz, int& ix, int& iz) const {
 int CellList::cellOf(double px, double pz) const {
     int ix, iz;
     cellCoords(px, pz, ix, iz);
-    return iz * nx_ + ix;
+    return cellIndex(ix, iz);
+}
+
+int CellList::stencilRuns(int ix, int iz, int first[3], int last[3]) const {
+    const int jz0 = std::max(iz - 1, 0), jz1 = std::min(iz + 1, nz_ - 1);
+    const int jx0 = std::max(ix - 1, 0), jx1 = std::min(ix + 1, nx_ - 1);
+    int runs = 0;
+    if (columnMajor_)
+        for (int jx = jx0; jx <= jx1; ++jx, ++runs)
+            first[runs] = cellStart_[cellIndex(jx, jz0)], last[runs] = cellStart_[cellIndex(jx, jz1) + 1];
+    else
+        for (int jz = jz0; jz <= jz1; ++jz, ++runs)
+            first[runs] = cellStart_[cellIndex(jx0, jz)], last[runs] = cellStart_[cellIndex(jx1, jz) + 1];
+    return runs;
 }
 
 void NeighbourList::build(const std::vector<double>& x, const std::vector<double>& z,
                           const std::vector<int>& type, double radius) {
     const int n = int(x.size());
-    cells_.build(x, z, radius);
-    start_.assign(n + 1, 0);
+    CellList cells;
+    cells.build(x, z, radius);
     const double r2 = radius * radius;
-    const auto& cs = cells_.cellStart();
-    const auto& sorted = cells_.sorted();
-    const int nx = cells_.nx(), nz = cells_.nz();
+    for (int k = 0; k < n; ++k)
+        if (cells.sorted()[std::size_t(k)] != k)
+            throw std::logic_error("NeighbourList::build: the particles are not in cell order");
+    constexpr int maxReach = std::numeric_limits<std::int16_t>::max();
+    std::atomic<int> worstReach{0};
 
-    // The neighbours of i, cell by cell in a fixed order, into buffer[0 .. returned count);
-    // written without a branch on the distance (which the CPU cannot predict): every
-    // candidate is stored, the count advances only for a neighbour.
-    auto gather = [&](int i, std::vector<int>& buffer) {
+    // The neighbours of i, cell by cell in a fixed order, into buffer[0 .. returned count)
+    // as offsets j - i; written without a branch on the distance (which the CPU cannot
+    // predict): every candidate is stored, the count advances only for a neighbour.
+    auto gather = [&](int i, std::vector<std::int16_t>& buffer) {
         int ix, iz;
-        cells_.cellCoords(x[i], z[i], ix, iz);
-        const int jz0 = std::max(iz - 1, 0), jz1 = std::min(iz + 1, nz - 1);
-        const int jx0 = std::max(ix - 1, 0), jx1 = std::min(ix + 1, nx - 1);
+        cells.cellCoords(x[i], z[i], ix, iz);
+        int first[3], last[3];
+        const int lines = cells.stencilRuns(ix, iz, first, last);
+        // In cell order the candidates are the particles first[0] .. last[lines - 1] - 1.
+        const int reach = std::max(i - first[0], last[lines - 1] - 1 - i);
+        if (reach > maxReach) {
+            int seen = worstReach.load();
+            while (seen < reach && !worstReach.compare_exchange_weak(seen, reach)) {}
+            return 0;
+        }
         std::size_t candidates = 0;
-        for (int jz = jz0; jz <= jz1; ++jz)
-            candidates += cs[jz * nx + jx1 + 1] - cs[jz * nx + jx0];
+        for (int l = 0; l < lines; ++l)
+            candidates += std::size_t(last[l] - first[l]);
         if (buffer.size() < candidates) buffer.resize(2 * candidates);
         const bool iFluid = type[i] == 0;
         const double xi = x[i], zi = z[i];
-        int* out = buffer.data();
+        std::int16_t* out = buffer.data();
         int count = 0;
-        for (int jz = jz0; jz <= jz1; ++jz) // a row's cells are consecutive in 'sorted'
-            for (int k = cs[jz * nx + jx0]; k < cs[jz * nx + jx1 + 1]; ++k) {
-                const int j = sorted[k];
+        for (int l = 0; l < lines; ++l)
+            for (int j = first[l]; j < last[l]; ++j) {
                 const double dx = xi - x[j], dz = zi - z[j];
-                out[count] = j;
+                out[count] = std::int16_t(j - i);
                 count += (dx * dx + dz * dz < r2) & (j != i) & (iFluid | (type[j] == 0));
             }
         return count;
@@ -84,29 +110,37 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
 
     // Two visits per particle, counting then filling: the list is allocated once, at its
     // size (no per-thread copies: memory per particle is what the issue counts).
+    start_.assign(std::size_t(n) + 1, 0);
 #pragma omp parallel
     {
-        std::vector<int> buffer;
+        std::vector<std::int16_t> buffer;
 #pragma omp for schedule(static)
         for (int i = 0; i < n; ++i)
-            start_[i + 1] = gather(i, buffer);
-#pragma omp single
-        {
-            for (int i = 0; i < n; ++i)
-                start_[i + 1] += start_[i];
-            // Grown by 1/16 when it must grow: resize() alone would double the capacity
-            // (the list is most of the memory, and a rebuild often needs a few more pairs).
-            const std::size_t pairs = std::size_t(start_[n]);
-            if (pairs > list_.capacity()) {
-                std::vector<int>().swap(list_);
-                list_.reserve(pairs + pairs / 16);
-            }
-            list_.resize(pairs);
-        }
+            start_[std::size_t(i) + 1] = gather(i, buffer);
+    }
+    if (worstReach.load() > 0) // (thrown here: an exception must not leave a parallel region)
+        throw std::runtime_error(
+            "neighbour list: a particle's neighbours lie up to " + std::to_string(worstReach.load()) +
+            " places from it in memory, more than its 16-bit offsets hold (32767); the domain "
+            "spans " + std::to_string(cells.nx()) + " x " + std::to_string(cells.nz()) +
+            " kernel radii, and its shorter side must stay under about 1,000 radii");
+    for (std::size_t i = 0; i < std::size_t(n); ++i)
+        start_[i + 1] += start_[i];
+    // Grown by 1/32 when it must grow: resize() alone would double the capacity (the list
+    // is the largest item of memory, and a rebuild often needs a few more pairs).
+    const std::size_t pairs = std::size_t(start_[std::size_t(n)]);
+    if (pairs > offsets_.capacity()) {
+        std::vector<std::int16_t>().swap(offsets_);
+        offsets_.reserve(pairs + pairs / 32);
+    }
+    offsets_.resize(pairs);
+#pragma omp parallel
+    {
+        std::vector<std::int16_t> buffer;
 #pragma omp for schedule(static)
         for (int i = 0; i < n; ++i) {
             const int count = gather(i, buffer);
-            std::copy(buffer.begin(), buffer.begin() + count, list_.begin() + start_[i]);
+            std::copy(buffer.begin(), buffer.begin() + count, offsets_.begin() + start_[std::size_t(i)]);
         }
     }
 }

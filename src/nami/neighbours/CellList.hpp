@@ -1,6 +1,9 @@
 #pragma once
 // CellList: particles binned into square cells of side >= the kernel radius, so every
 // neighbour of a particle lies in its own or the 8 surrounding cells.
+// Cells are numbered along the domain's shorter side first (down a column of a flume),
+// so the 3 x 3 cells around a particle are three runs of consecutive cells, each a short
+// run of particles once memory is in cell order: neighbours are near in memory too.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -13,36 +16,52 @@ public:
 
     int nx() const { return nx_; }
     int nz() const { return nz_; }
+    int cellIndex(int ix, int iz) const { return columnMajor_ ? ix * nz_ + iz : iz * nx_ + ix; }
     int cellOf(double px, double pz) const;
     void cellCoords(double px, double pz, int& ix, int& iz) const;
     // Particles of cell c: sorted()[cellStart()[c] .. cellStart()[c+1]).
     const std::vector<int>& cellStart() const { return cellStart_; }
     const std::vector<int>& sorted() const { return sorted_; }
+    // The 3 x 3 cells around cell (ix, iz) as runs of consecutive entries of sorted():
+    // [first[r], last[r]) for r < the returned count (at most 3), in cell order.
+    int stencilRuns(int ix, int iz, int first[3], int last[3]) const;
 
 private:
     double x0_ = 0, z0_ = 0, invSize_ = 1;
     int nx_ = 0, nz_ = 0;
-    std::vector<int> cellStart_, sorted_, cellIndex_;
+    bool columnMajor_ = true;
+    std::vector<int> cellStart_, sorted_;
 };
 
 // NeighbourList: for each particle, the particles within 'radius' (compressed rows).
 // Pairs between two non-fluid particles are left out: no physics needs them.
-// Each row lists its neighbours cell by cell (cells in index order) and, within a cell, in
-// memory order: a fixed function of the positions and of the particles' order in memory,
-// whatever the thread count (Simulation keeps memory in (cell, id) order, see there).
+// The particles must be in cell order (memory sorted by the cells of a CellList of this
+// radius built from the same positions: Simulation keeps memory so, see there): a row then
+// holds its neighbours as 16-bit offsets from the particle's own index, half the memory of
+// indices. (Rows of 8-bit offsets in runs, 1.3 bytes per pair, were measured too: 40 bytes
+// per particle less, 10-15 % slower, for the decoding.) Each row lists its neighbours cell
+// by cell (cells in index order) and, within a cell, in memory order: a fixed function of
+// the positions and of the order in memory, whatever the thread count.
 class NeighbourList {
 public:
+    // Throws std::logic_error when the input is not in cell order, std::runtime_error
+    // when a neighbour lies over 32767 places away in memory (a domain over about 1,000
+    // kernel radii on both sides).
     void build(const std::vector<double>& x, const std::vector<double>& z,
                const std::vector<int>& type, double radius);
-    // Neighbours of i: list()[start()[i] .. start()[i+1]).
+    // Neighbours of i: i + offsets()[k] for k in [start()[i], start()[i+1]).
     const std::vector<int>& start() const { return start_; }
-    const std::vector<int>& list() const { return list_; }
-    std::size_t pairCount() const { return list_.size(); }
-    const CellList& cells() const { return cells_; }
+    const std::vector<std::int16_t>& offsets() const { return offsets_; }
+    std::size_t pairCount() const { return offsets_.size(); }
+    // Frees the rows (their memory returns to the system); build() makes them again.
+    void release() {
+        std::vector<std::int16_t>().swap(offsets_);
+        std::vector<int>().swap(start_);
+    }
 
 private:
-    CellList cells_;
-    std::vector<int> start_, list_;
+    std::vector<int> start_;
+    std::vector<std::int16_t> offsets_;
 };
 
 } // namespace nami

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace nami {
@@ -38,14 +39,14 @@ void updateWallPressure(Particles& pa, const NeighbourList& nl, const K& kernel,
                         const InteractionParams& prm, const std::vector<double>& wallAx,
                         const std::vector<double>& wallAz) {
     const int n = int(pa.size());
-    const auto& start = nl.start();
-    const auto& list = nl.list();
+    const int* __restrict start = nl.start().data();
+    const std::int16_t* __restrict offset = nl.offsets().data();
 #pragma omp parallel for schedule(dynamic, 256)
     for (int w = 0; w < n; ++w) {
         if (pa.type[w] == 0) continue;
         double sumW = 0, sumP = 0, sumRx = 0, sumRz = 0;
         for (int k = start[w]; k < start[w + 1]; ++k) {
-            const int f = list[k];
+            const int f = w + offset[k];
             const double dx = pa.x[w] - pa.x[f], dz = pa.z[w] - pa.z[f];
             const double W = kernel.W(std::sqrt(dx * dx + dz * dz));
             sumW += W;
@@ -87,7 +88,7 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
                            std::vector<double>& ax, std::vector<double>& az) {
     const int n = int(pa.size());
     const int* __restrict start = nl.start().data();
-    const int* __restrict list = nl.list().data();
+    const std::int16_t* __restrict offset = nl.offsets().data();
     const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
     const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
     const double *__restrict p = pa.p.data(), *__restrict m = pa.m.data();
@@ -109,7 +110,7 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
         const double cA = viscous ? c[a] : 0;
         double sx = 0, sz = 0;
         for (int k = start[a]; k < start[a + 1]; ++k) {
-            const int b = list[k];
+            const int b = a + offset[k];
             const double dx = xa - x[b], dz = za - z[b];
             const double r2 = dx * dx + dz * dz;
             const double F = kernel.gradFactor(std::sqrt(r2));
@@ -160,7 +161,7 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
                         std::vector<double>& D) {
     const int n = int(pa.size());
     const int* __restrict start = nl.start().data();
-    const int* __restrict list = nl.list().data();
+    const std::int16_t* __restrict offset = nl.offsets().data();
     const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
     const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
     const double *__restrict m = pa.m.data(), *__restrict rho = pa.rho.data();
@@ -181,7 +182,7 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
         const double rhoOverC2A = Diffusion ? rhoOverC2[a] : 0;
         double sum = 0;
         for (int k = start[a]; k < start[a + 1]; ++k) {
-            const int b = list[k];
+            const int b = a + offset[k];
             const double dx = xa - x[b], dz = za - z[b];
             const double r2 = dx * dx + dz * dz;
             const double F = kernel.gradFactor(std::sqrt(r2));

@@ -17,7 +17,6 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     prm_.diffusion = settings.scheme.delta * settings.scheme.h * settings.eos.c0;
     const std::size_t n = pa_.size();
     ax_.assign(n, 0), az_.assign(n, 0), D_.assign(n, 0);
-    restX_.assign(n, 0);
     initialFluid_ = pa_.count(ParticleType::Fluid);
     skin_ = 0.1 * kernelRadius(kernel_);
     // A fluid particle this far outside every wall particle has gone through a wall.
@@ -34,6 +33,9 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
 // Rebuilds the neighbour list when some particle has moved more than skin/2 since the last
 // build (then no pair within the kernel radius can be missing from the list).
 void Simulation::refreshNeighbours() {
+    if (listValid_ && listReleased_) // the freed list again, as it was
+        nl_.build(xBuild_, zBuild_, pa_.type, kernelRadius(kernel_) + skin_);
+    listReleased_ = false;
     if (listValid_) {
         const int n = int(pa_.size());
         double maxMove2 = 0;
@@ -44,26 +46,32 @@ void Simulation::refreshNeighbours() {
         }
         if (4 * maxMove2 < skin_ * skin_) return;
     }
-    buildNeighbours(pa_.x, pa_.z);
+    xBuild_ = pa_.x; // (into the old build positions' storage: no second copy in memory)
+    zBuild_ = pa_.z;
+    buildNeighbours();
 }
 
-// The list from positions (xFrom, zFrom), in memory order: the particles are first sorted
+// The list from positions (xBuild_, zBuild_), in memory order: the particles are first sorted
 // by their cells there, so that neighbours are neighbours in memory too, and within a
 // cell by id. The order, the list's rows and so the order of every sum over neighbours
-// are then a function of (xFrom, zFrom) and the ids alone, not of the order memory had:
+// are then a function of the build positions and the ids alone, not of the order memory had:
 // a restarted run that builds from the same origin (NeighbourOrigin) sums as this one.
-void Simulation::buildNeighbours(std::vector<double> xFrom, std::vector<double> zFrom) {
+void Simulation::buildNeighbours() {
     const double radius = kernelRadius(kernel_) + skin_;
-    CellList cells;
-    cells.build(xFrom, zFrom, radius);
-    std::vector<std::size_t> order(cells.sorted().begin(), cells.sorted().end());
-    const auto& cs = cells.cellStart();
-    const int nCells = int(cs.size()) - 1;
-    const std::int64_t* id = pa_.id.data();
+    nl_.release(); // the old rows go first: the reordering's arrays take their place
+    std::vector<std::size_t> order;
+    { // (the cells go before the list makes its own)
+        CellList cells;
+        cells.build(xBuild_, zBuild_, radius);
+        order.assign(cells.sorted().begin(), cells.sorted().end());
+        const auto& cs = cells.cellStart();
+        const int nCells = int(cs.size()) - 1;
+        const std::int64_t* id = pa_.id.data();
 #pragma omp parallel for schedule(dynamic, 256)
-    for (int c = 0; c < nCells; ++c)
-        std::sort(order.begin() + cs[c], order.begin() + cs[c + 1],
-                  [id](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+        for (int c = 0; c < nCells; ++c)
+            std::sort(order.begin() + cs[c], order.begin() + cs[c + 1],
+                      [id](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+    }
     pa_.permute(order);
     auto apply = [&](std::vector<double>& v) {
         if (v.size() != order.size()) return;
@@ -75,22 +83,29 @@ void Simulation::buildNeighbours(std::vector<double> xFrom, std::vector<double> 
     // Everything kept per particle, so that a rebuild may come at any pass of a step.
     apply(restX_), apply(vx0_), apply(vz0_), apply(rho0_), apply(x0_), apply(z0_);
     apply(wallAx_), apply(wallAz_), apply(ax_), apply(az_), apply(D_);
-    apply(xFrom), apply(zFrom);
+    apply(xBuild_), apply(zBuild_);
+    std::vector<std::size_t>().swap(order); // (freed before the list is made)
     paddleIndex_.clear();
     for (std::size_t i = 0; i < pa_.size(); ++i)
         if (pa_.type[i] == int(ParticleType::Paddle)) paddleIndex_.push_back(int(i));
-    nl_.build(xFrom, zFrom, pa_.type, radius);
-    xBuild_.swap(xFrom);
-    zBuild_.swap(zFrom);
+    nl_.build(xBuild_, zBuild_, pa_.type, radius);
     listValid_ = true;
+    listReleased_ = false;
 }
 
 NeighbourOrigin Simulation::neighbourOrigin() const {
     NeighbourOrigin o;
     if (!listValid_ || xBuild_.size() != pa_.size()) return o; // rebuilt from the positions
+    o.x.reserve(pa_.size()), o.z.reserve(pa_.size());
     for (const std::size_t i : pa_.idOrder())
         o.x.push_back(xBuild_[i]), o.z.push_back(zBuild_[i]);
     return o;
+}
+
+void Simulation::releaseNeighbourList() {
+    if (!listValid_) return;
+    nl_.release();
+    listReleased_ = true;
 }
 
 std::string Simulation::restoreNeighbourOrigin(const NeighbourOrigin& o) {
@@ -98,13 +113,13 @@ std::string Simulation::restoreNeighbourOrigin(const NeighbourOrigin& o) {
     if (o.size() != pa_.size())
         return "holds " + std::to_string(o.size()) + " particles, the state " +
                std::to_string(pa_.size());
-    std::vector<double> xFrom(pa_.size()), zFrom(pa_.size());
+    xBuild_.resize(pa_.size()), zBuild_.resize(pa_.size());
     const std::vector<std::size_t> order = pa_.idOrder();
     for (std::size_t k = 0; k < order.size(); ++k)
-        xFrom[order[k]] = o.x[k], zFrom[order[k]] = o.z[k];
+        xBuild_[order[k]] = o.x[k], zBuild_[order[k]] = o.z[k];
     // An origin farther than skin/2 from the positions is safe: the next pass's check
     // rebuilds from the positions, as the uninterrupted run did at that step.
-    buildNeighbours(std::move(xFrom), std::move(zFrom));
+    buildNeighbours();
     return "";
 }
 
@@ -168,6 +183,10 @@ void Simulation::interact(bool forces, bool density) {
 
 void Simulation::densityRate() {
     const bool diffusion = prm_.diffusion > 0;
+    // The two passes' per-particle factors are never needed at once: this pass borrows
+    // the momentum pass's storage (16 bytes per particle less), each refills it first.
+    densityFactors_.diffusionWeight.swap(factors_.invRho);
+    densityFactors_.rhoOverC2.swap(factors_.pOverRho2);
     if (diffusion) densityFactors_.update(pa_, prm_.eos);
     std::visit(
         [&](const auto& k) {
@@ -178,6 +197,8 @@ void Simulation::densityRate() {
                 computeDensityRate<K, false>(pa_, nl_, k, prm_, densityFactors_, D_);
         },
         kernel_);
+    densityFactors_.diffusionWeight.swap(factors_.invRho);
+    densityFactors_.rhoOverC2.swap(factors_.pOverRho2);
 }
 
 void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference,
@@ -194,9 +215,11 @@ void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Par
                 restById[reference->id[j]] = reference->x[j] - X0;
     }
     faceRest_ = -1e300;
+    restX_.assign(paddle_ ? pa_.size() : 0, 0.0); // (only a case with a paddle keeps it)
     for (std::size_t i = 0; i < pa_.size(); ++i)
         if (pa_.type[i] == int(ParticleType::Paddle)) {
             paddleIndex_.push_back(int(i));
+            if (!paddle_) continue;
             const auto it = restById.find(pa_.id[i]);
             restX_[i] = it != restById.end() ? it->second : pa_.x[i] - X;
             faceRest_ = std::max(faceRest_, restX_[i]);

@@ -78,6 +78,10 @@ public:
     NeighbourOrigin neighbourOrigin() const;
     // "" when restored, else what does not fit this state (for the caller's message).
     std::string restoreNeighbourOrigin(const NeighbourOrigin& origin);
+    // Frees the neighbour list while a time folder is written (the write's arrays take its
+    // place at the memory peak); the next pass rebuilds the very same list from the same
+    // build positions, so a run's results do not depend on when it writes.
+    void releaseNeighbourList();
     // Largest fluid acceleration of the last force pass (it limits the next step).
     double maxAcceleration() const { return maxAcc_; }
     void setMaxAcceleration(double a) { maxAcc_ = a; }
@@ -122,10 +126,11 @@ private:
     // skin/2 since the last build; particles are sorted by (cell, id) at each rebuild.
     double skin_ = 0;
     bool listValid_ = false;
+    bool listReleased_ = false; // valid, but its rows freed (releaseNeighbourList)
     std::vector<double> xBuild_, zBuild_;
     std::size_t initialFluid_ = 0, overtopped_ = 0;
     void refreshNeighbours();
-    void buildNeighbours(std::vector<double> xFrom, std::vector<double> zFrom);
+    void buildNeighbours(); // from xBuild_, zBuild_
     DampingZone damping_;
     void movePaddle(double t);
     long verletCount_ = 0;

@@ -1,12 +1,14 @@
 #include "nami/solver/TimeLoop.hpp"
 
 #include "nami/core/InputError.hpp"
+#include "nami/core/MemoryPolicy.hpp"
 #include "nami/core/TimeDirectories.hpp"
 #include "nami/core/Version.hpp"
 #include "nami/dictionary/DictionaryReader.hpp"
 #include "nami/io/ParticleVtk.hpp"
 #include "nami/io/PvdIndex.hpp"
 #include "nami/io/TableFile.hpp"
+#include "nami/particles/ParticleSnapshot.hpp"
 #include "nami/solver/CaseSettings.hpp"
 #include "nami/solver/FunctionObject.hpp"
 #include "nami/solver/RestartState.hpp"
@@ -54,9 +56,8 @@ void writeTime(const std::string& caseDir, const Particles& particles, const Res
     std::filesystem::create_directories(dir);
     writeRestartState(dir, state);
     writeNeighbourOrigin(dir, origin);
-    Particles sorted = particles;
-    sorted.permute(particles.idOrder());
-    writeParticlesVtu(dir + "/particles.vtu", sorted, {state.time, state.step});
+    const std::vector<std::size_t> order = particles.idOrder();
+    writeParticlesVtu(dir + "/particles.vtu", particles, {state.time, state.step}, &order);
     writePvdIndex(caseDir);
 }
 
@@ -324,12 +325,22 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
         std::fabs(ctl.startTime + double(step) * ctl.deltaT - t0) < 1e-9 * std::max(1.0, t0))
         anchorTime = ctl.startTime, anchorStep = 0;
 
-    Particles lastGood = sim.particles();
+    ParticleSnapshot lastGood(sim.particles());
     RestartState lastGoodState = captureState(sim, step, functions);
     double lastWritten = restart ? t0 : -1e300;
+    bool lastGoodOnDisk = restart; // then it is the folder the run started from
     auto writeNow = [&] {
         const RestartState st = captureState(sim, step, functions);
+        // The state written has passed the checks: it becomes the last good one. Its old
+        // copy and the neighbour list are freed while the write's arrays are in memory
+        // (the run's memory peak), the list to be rebuilt as it was.
+        lastGood = ParticleSnapshot();
+        sim.releaseNeighbourList();
         writeTime(caseDir, sim.particles(), st, sim.neighbourOrigin());
+        releaseFreeMemory();
+        lastGood.capture(sim.particles());
+        lastGoodState = st;
+        lastGoodOnDisk = true;
         sim.markRestartPoint();
         lastWritten = t;
         const Simulation::Ledger l = sim.ledger();
@@ -343,8 +354,10 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     auto failUnstable = [&](const std::string& what, const std::string& hint) {
         // The start state is on disk already: never rewrite the case's initial folder.
         const bool atStart = lastGoodState.step == (restart ? info.step : 0);
-        // (an empty origin: a restart from there builds its list from the positions)
-        if (!atStart) writeTime(caseDir, lastGood, lastGoodState, NeighbourOrigin{});
+        // (an empty origin: a restart from there builds its list from the positions; a
+        // state already written is left as it is)
+        if (!atStart && !lastGoodOnDisk)
+            writeTime(caseDir, lastGood.restore(), lastGoodState, NeighbourOrigin{});
         char msg[1400];
         std::snprintf(msg, sizeof msg,
                       "unstable at t = %.6g s (step %ld, dt %.3g s): %s. Last good state "
@@ -450,8 +463,9 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
                 foSchedule[k].advance(t);
             }
         if (step % 100 == 0) {
-            lastGood = sim.particles();
+            lastGood.capture(sim.particles());
             lastGoodState = captureState(sim, step, functions);
+            lastGoodOnDisk = false;
         }
         nAll = sim.particles().size(); // overtopped water may have left
         if (logs.due(t) || t >= ctl.endTime - 1e-12) {
