@@ -42,6 +42,10 @@ add_test(NAME cli.restartAndStop
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/restartAndStop.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR} 6)
 set_tests_properties(cli.restartAndStop PROPERTIES TIMEOUT 600)
 
+# Writing time folders does not change a run's result (issue #6's memory work).
+add_test(NAME cli.writesLeaveResults
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/writesLeaveResults.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
+
 # The broken-case corpus: one bad input per failure class, message + exit code (issue #7).
 add_test(NAME cli.brokenCases
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/brokenCases.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})

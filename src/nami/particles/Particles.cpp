@@ -28,8 +28,10 @@ std::size_t Particles::count(ParticleType t) const {
 namespace {
 template <class T> void applyOrder(std::vector<T>& v, const std::vector<std::size_t>& order) {
     std::vector<T> out(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-        out[k] = v[order[k]];
+    const long n = long(order.size());
+#pragma omp parallel for schedule(static) if (n > 8192)
+    for (long k = 0; k < n; ++k)
+        out[std::size_t(k)] = v[order[std::size_t(k)]];
     v.swap(out);
 }
 } // namespace

@@ -76,8 +76,10 @@ void Simulation::buildNeighbours() {
     auto apply = [&](std::vector<double>& v) {
         if (v.size() != order.size()) return;
         std::vector<double> out(order.size());
-        for (std::size_t k = 0; k < order.size(); ++k)
-            out[k] = v[order[k]];
+        const long n = long(order.size());
+#pragma omp parallel for schedule(static) if (n > 8192)
+        for (long k = 0; k < n; ++k)
+            out[std::size_t(k)] = v[order[std::size_t(k)]];
         v.swap(out);
     };
     // Everything kept per particle, so that a rebuild may come at any pass of a step.
@@ -404,15 +406,28 @@ EnergyBudget Simulation::energy() const {
 
 std::string Simulation::checkState() const {
     const double rho0 = settings_.eos.rho0;
-    for (std::size_t i = 0; i < pa_.size(); ++i) {
-        if (pa_.type[i] != 0) continue;
-        const bool finite = std::isfinite(pa_.x[i]) && std::isfinite(pa_.z[i]) &&
-                            std::isfinite(pa_.vx[i]) && std::isfinite(pa_.vz[i]) &&
-                            std::isfinite(pa_.rho[i]);
-        const double ratio = pa_.rho[i] / rho0;
-        const bool inside =
-            pa_.x[i] >= domainX0_ && pa_.x[i] <= domainX1_ && pa_.z[i] >= domainZ0_;
-        if (finite && ratio > 0.7 && ratio < 1.3 && inside) continue;
+    struct Health {
+        bool finite, inside;
+        double ratio;
+        bool sound() const { return finite && inside && ratio > 0.7 && ratio < 1.3; }
+    };
+    auto health = [&](std::size_t i) {
+        return Health{std::isfinite(pa_.x[i]) && std::isfinite(pa_.z[i]) &&
+                          std::isfinite(pa_.vx[i]) && std::isfinite(pa_.vz[i]) &&
+                          std::isfinite(pa_.rho[i]),
+                      pa_.x[i] >= domainX0_ && pa_.x[i] <= domainX1_ && pa_.z[i] >= domainZ0_,
+                      pa_.rho[i] / rho0};
+    };
+    // The first unsound fluid particle in memory (the same one whatever the thread count).
+    const long n = long(pa_.size());
+    long firstBad = n;
+#pragma omp parallel for schedule(static) reduction(min : firstBad)
+    for (long i = 0; i < n; ++i)
+        if (pa_.type[std::size_t(i)] == 0 && !health(std::size_t(i)).sound())
+            firstBad = std::min(firstBad, i);
+    if (firstBad < n) {
+        const std::size_t i = std::size_t(firstBad);
+        const auto [finite, inside, ratio] = health(i);
         std::ostringstream s;
         if (!finite)
             s << "non-finite position, velocity or density";
