@@ -34,10 +34,10 @@ inline void updateFluidPressure(Particles& pa, const TaitEos& eos) {
 // Wall (dummy) particle pressure extrapolated from the fluid (Adami, Hu & Adams 2012):
 //   p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) / sum_f W_wf,
 // clamped at 0 so walls never pull fluid; the density follows from the equation of state.
+// a_w: the paddle's acceleration (horizontal) for its particles, 0 for the fixed walls.
 template <class K>
 void updateWallPressure(Particles& pa, const NeighbourList& nl, const K& kernel,
-                        const InteractionParams& prm, const std::vector<double>& wallAx,
-                        const std::vector<double>& wallAz) {
+                        const InteractionParams& prm, double paddleAcceleration) {
     const int n = int(pa.size());
     const int* __restrict start = nl.start().data();
     const std::int16_t* __restrict offset = nl.offsets().data();
@@ -56,8 +56,8 @@ void updateWallPressure(Particles& pa, const NeighbourList& nl, const K& kernel,
         }
         double p = 0;
         if (sumW > 0) {
-            const double gx = prm.g.x - (wallAx.empty() ? 0 : wallAx[w]);
-            const double gz = prm.g.z - (wallAz.empty() ? 0 : wallAz[w]);
+            const double aw = pa.type[w] == int(ParticleType::Paddle) ? paddleAcceleration : 0.0;
+            const double gx = prm.g.x - aw, gz = prm.g.z;
             p = std::max(0.0, (sumP + gx * sumRx + gz * sumRz) / sumW);
         }
         pa.p[w] = p;

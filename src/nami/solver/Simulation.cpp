@@ -83,13 +83,11 @@ void Simulation::buildNeighbours() {
         v.swap(out);
     };
     // Everything kept per particle, so that a rebuild may come at any pass of a step.
-    apply(restX_), apply(vx0_), apply(vz0_), apply(rho0_), apply(x0_), apply(z0_);
-    apply(wallAx_), apply(wallAz_), apply(ax_), apply(az_), apply(D_);
+    apply(vx0_), apply(vz0_), apply(rho0_), apply(x0_), apply(z0_);
+    apply(ax_), apply(az_), apply(D_);
     apply(xBuild_), apply(zBuild_);
     std::vector<std::size_t>().swap(order); // (freed before the list is made)
-    paddleIndex_.clear();
-    for (std::size_t i = 0; i < pa_.size(); ++i)
-        if (pa_.type[i] == int(ParticleType::Paddle)) paddleIndex_.push_back(int(i));
+    indexPaddle();
     nl_.build(xBuild_, zBuild_, pa_.type, radius);
     listValid_ = true;
     listReleased_ = false;
@@ -144,11 +142,8 @@ void Simulation::removeOvertopped(const std::vector<char>& remove) {
             out[k] = v[keep[k]];
         v.swap(out);
     };
-    apply(restX_), apply(vx0_), apply(vz0_), apply(rho0_), apply(ax_), apply(az_), apply(D_),
-        apply(wallAx_);
-    paddleIndex_.clear();
-    for (std::size_t i = 0; i < pa_.size(); ++i)
-        if (pa_.type[i] == int(ParticleType::Paddle)) paddleIndex_.push_back(int(i));
+    apply(vx0_), apply(vz0_), apply(rho0_), apply(ax_), apply(az_), apply(D_);
+    indexPaddle();
     listValid_ = false;
 }
 
@@ -167,7 +162,7 @@ void Simulation::interact(bool forces, bool density) {
     updateFluidPressure(pa_, prm_.eos);
     std::visit(
         [&](const auto& k) {
-            updateWallPressure(pa_, nl_, k, prm_, wallAx_, wallAz_);
+            updateWallPressure(pa_, nl_, k, prm_, paddleAcceleration_);
             if (forces) {
                 factors_.update(pa_, prm_.eos, prm_.alpha > 0 || prm_.beta > 0);
                 maxAcc_ =
@@ -207,28 +202,36 @@ void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Par
                            double referenceTime, std::unique_ptr<ActiveAbsorption> absorber) {
     paddle_ = std::move(motion);
     absorber_ = paddle_ ? std::move(absorber) : nullptr;
-    paddleIndex_.clear();
     const double X = paddleDisplacement(time_);
-    std::unordered_map<std::int64_t, double> restById;
+    std::unordered_map<std::int64_t, double> referenceRest;
     if (reference && paddle_) {
         const double X0 = paddle_->displacement(referenceTime); // no correction yet then
         for (std::size_t j = 0; j < reference->size(); ++j)
             if (reference->type[j] == int(ParticleType::Paddle))
-                restById[reference->id[j]] = reference->x[j] - X0;
+                referenceRest[reference->id[j]] = reference->x[j] - X0;
     }
     faceRest_ = -1e300;
-    restX_.assign(paddle_ ? pa_.size() : 0, 0.0); // (only a case with a paddle keeps it)
+    paddleRestById_.clear();
+    for (std::size_t i = 0; i < pa_.size() && paddle_; ++i)
+        if (pa_.type[i] == int(ParticleType::Paddle)) {
+            const auto it = referenceRest.find(pa_.id[i]);
+            const double rest = it != referenceRest.end() ? it->second : pa_.x[i] - X;
+            paddleRestById_[pa_.id[i]] = rest;
+            faceRest_ = std::max(faceRest_, rest);
+        }
+    paddleAcceleration_ = 0;
+    indexPaddle();
+    if (paddle_) movePaddle(time_);
+}
+
+void Simulation::indexPaddle() {
+    paddleIndex_.clear();
+    paddleRestX_.clear();
     for (std::size_t i = 0; i < pa_.size(); ++i)
         if (pa_.type[i] == int(ParticleType::Paddle)) {
             paddleIndex_.push_back(int(i));
-            if (!paddle_) continue;
-            const auto it = restById.find(pa_.id[i]);
-            restX_[i] = it != restById.end() ? it->second : pa_.x[i] - X;
-            faceRest_ = std::max(faceRest_, restX_[i]);
+            if (paddle_) paddleRestX_.push_back(paddleRestById_.at(pa_.id[i]));
         }
-    wallAx_.assign(paddle_ ? pa_.size() : 0, 0.0);
-    wallAz_.clear();
-    if (paddle_) movePaddle(time_);
 }
 
 double Simulation::paddleDisplacement(double t) const {
@@ -249,11 +252,11 @@ void Simulation::movePaddle(double t) {
     if (!paddle_) return;
     const double X = paddleDisplacement(t), U = paddleVelocity(t),
                  A = paddle_->acceleration(t) + (absorber_ ? absorber_->acceleration() : 0.0);
-    for (const int i : paddleIndex_) {
-        pa_.x[i] = restX_[i] + X;
-        pa_.vx[i] = U;
-        wallAx_[i] = A;
+    for (std::size_t k = 0; k < paddleIndex_.size(); ++k) {
+        pa_.x[paddleIndex_[k]] = paddleRestX_[k] + X;
+        pa_.vx[paddleIndex_[k]] = U;
     }
+    paddleAcceleration_ = A;
 }
 
 void Simulation::step(double dt) {

@@ -14,6 +14,7 @@
 
 #include <memory>
 #include <string>
+#include <unordered_map>
 
 namespace nami {
 
@@ -112,14 +113,16 @@ private:
     DensityRateFactors densityFactors_;
     ParticleFactors factors_;
     void densityRate();
-    std::vector<double> wallAx_, wallAz_;            // accelerations of moving walls (empty: fixed)
+    double paddleAcceleration_ = 0; // of the paddle's particles (the other walls are fixed)
     std::vector<double> x0_, z0_, vx0_, vz0_, rho0_; // start-of-step copies (two-stage schemes)
     double maxAcc_ = 0;
     double domainX0_ = -1e300, domainX1_ = 1e300, domainZ0_ = -1e300; // walls' box + margin
     double time_ = 0;
     std::shared_ptr<const PaddleMotion> paddle_;
-    std::vector<int> paddleIndex_;
-    std::vector<double> restX_; // per particle: paddle rest position (others unused)
+    std::vector<int> paddleIndex_;     // the paddle's particles in memory, and
+    std::vector<double> paddleRestX_;  // their rest positions (kept per paddle particle only)
+    std::unordered_map<std::int64_t, double> paddleRestById_;
+    void indexPaddle(); // paddleIndex_ and paddleRestX_ for the order in memory
     double faceRest_ = 0;       // rest x of the paddle's front particles
     std::unique_ptr<ActiveAbsorption> absorber_;
     // Verlet list: neighbours within radius + skin, rebuilt when a particle has moved
