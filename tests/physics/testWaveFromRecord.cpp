@@ -1,17 +1,18 @@
 // fitWavemaker's loop (issue #9) on tutorials/waveFromRecord: the paddle motion that
 // reproduces, at G1, a record computed by a finer run (dx 0.0125 m) of the same flume,
-// found by the linear first guess and three corrections from runs at dx 0.025 m.
+// found by the linear first guess and three corrections from runs at dx 0.025 m (both
+// with density diffusion, as the seawall cases that run a fitted paddle).
 // Asserted: the first guess misses the record (RMS error over 10 % of its standard
 // deviation: else the loop would prove nothing); after the corrections the group's two
 // wave components at G1 match the record's within 2 % in amplitude and 3 degrees in phase,
 // and the RMS error is below the first guess's.
 // Reported, not asserted: the issue's targets, RMS error below 5 % and mean wave height
-// within 2 %. Neither can be told from one run at this resolution: the same paddle motion
-// with every displacement changed by 1e-6 gives a G1 record 12.5 % RMS away and a mean
-// height 2.0 % away (11 % and 2.6 % at dx 0.0167; tutorials/waveFromRecord/README.md), so
-// a 2 % height check on one run passes or fails with the round-off (it read +0.7 % before
-// the summation order changed, +2.3 % after). The components are the robust measure of
-// the same claim: the two wave trains the paddle must make, each to 2 %.
+// within 2 %. One run at this resolution cannot be held to them: the same paddle motion
+// with every displacement changed by 1e-6 gives a G1 record 4.2 % RMS away (12.5 % with
+// the pure scheme), and what the coarse flume makes below and above the paddle's band
+// (the group's long wave, its harmonics, a slow rise of the mean level by 1 mm) differs
+// from the finer run's by 5-6 % RMS (tutorials/waveFromRecord/README.md). The components
+// are the robust measure of the claim: the two wave trains the paddle must make, each to 2 %.
 #include "CaseRunner.hpp"
 
 #include "nami/io/TableReader.hpp"

@@ -150,7 +150,14 @@ void Simulation::removeOvertopped(const std::vector<char>& remove) {
 Simulation::Ledger Simulation::ledger() const {
     Ledger l;
     l.initial = initialFluid_;
-    l.inDomain = pa_.count(ParticleType::Fluid);
+    // Counted afresh (the ledger's check must not trust a counter kept alongside), in
+    // parallel: this runs every step.
+    const long n = long(pa_.size());
+    long fluid = 0;
+#pragma omp parallel for schedule(static) reduction(+ : fluid)
+    for (long i = 0; i < n; ++i)
+        fluid += pa_.type[std::size_t(i)] == int(ParticleType::Fluid);
+    l.inDomain = std::size_t(fluid);
     l.overtopped = overtopped_;
     l.removedOther =
         0; // nothing else removes fluid: a particle that leaves the domain stops the run
