@@ -58,7 +58,6 @@ void Simulation::refreshNeighbours() {
 // a restarted run that builds from the same origin (NeighbourOrigin) sums as this one.
 void Simulation::buildNeighbours() {
     const double radius = kernelRadius(kernel_) + skin_;
-    nl_.release(); // the old rows go first: the reordering's arrays take their place
     std::vector<std::size_t> order;
     { // (the cells go before the list makes its own)
         CellList cells;
@@ -73,20 +72,22 @@ void Simulation::buildNeighbours() {
                       [id](std::size_t a, std::size_t b) { return id[a] < id[b]; });
     }
     pa_.permute(order);
+    std::vector<double> scratch; // (swapped through: one allocation, see Particles::permute)
     auto apply = [&](std::vector<double>& v) {
         if (v.size() != order.size()) return;
-        std::vector<double> out(order.size());
+        scratch.resize(order.size());
         const long n = long(order.size());
 #pragma omp parallel for schedule(static) if (n > 8192)
         for (long k = 0; k < n; ++k)
-            out[std::size_t(k)] = v[order[std::size_t(k)]];
-        v.swap(out);
+            scratch[std::size_t(k)] = v[order[std::size_t(k)]];
+        v.swap(scratch);
     };
     // Everything kept per particle, so that a rebuild may come at any pass of a step.
     apply(vx0_), apply(vz0_), apply(rho0_), apply(x0_), apply(z0_);
     apply(ax_), apply(az_), apply(D_);
     apply(xBuild_), apply(zBuild_);
     std::vector<std::size_t>().swap(order); // (freed before the list is made)
+    std::vector<double>().swap(scratch);
     indexPaddle();
     nl_.build(xBuild_, zBuild_, pa_.type, radius);
     listValid_ = true;
