@@ -25,33 +25,19 @@ std::size_t Particles::count(ParticleType t) const {
     return std::size_t(std::count(type.begin(), type.end(), int(t)));
 }
 
-namespace {
-// Gathers v by order through 'scratch', which then holds v's old storage for the next
-// array of the same type: one allocation per type and call, not one per array (a fresh
-// block of this size is fresh pages, and page faults serialise the threads).
-template <class T>
-void applyOrder(std::vector<T>& v, const std::vector<std::size_t>& order, std::vector<T>& scratch) {
-    scratch.resize(order.size());
-    const long n = long(order.size());
-#pragma omp parallel for schedule(static) if (n > 8192)
-    for (long k = 0; k < n; ++k)
-        scratch[std::size_t(k)] = v[order[std::size_t(k)]];
-    v.swap(scratch);
-}
-} // namespace
 
 void Particles::permute(const std::vector<std::size_t>& order) {
     { // (each scratch freed before the next: one array's worth of memory at a time)
         std::vector<double> d;
         for (auto* v : {&x, &z, &vx, &vz, &rho, &p, &m})
-            applyOrder(*v, order, d);
+            reorder(*v, order, d);
     }
     {
         std::vector<int> t;
-        applyOrder(type, order, t);
+        reorder(type, order, t);
     }
     std::vector<std::int64_t> i;
-    applyOrder(id, order, i);
+    reorder(id, order, i);
 }
 
 std::vector<std::size_t> Particles::idOrder() const {

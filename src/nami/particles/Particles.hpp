@@ -36,4 +36,17 @@ struct Particles {
     std::vector<std::size_t> idOrder() const;
 };
 
+// v[k] = (old) v[order[k]], gathered through 'scratch', which then holds v's old storage for
+// the next array of the same type: one allocation per type and reordering, not one per
+// array (a fresh block is fresh pages, and page faults serialise the threads).
+template <class T>
+void reorder(std::vector<T>& v, const std::vector<std::size_t>& order, std::vector<T>& scratch) {
+    scratch.resize(order.size());
+    const long n = long(order.size());
+#pragma omp parallel for schedule(static) if (n > 8192)
+    for (long k = 0; k < n; ++k)
+        scratch[std::size_t(k)] = v[order[std::size_t(k)]];
+    v.swap(scratch);
+}
+
 } // namespace nami

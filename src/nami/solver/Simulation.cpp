@@ -72,15 +72,9 @@ void Simulation::buildNeighbours() {
                       [id](std::size_t a, std::size_t b) { return id[a] < id[b]; });
     }
     pa_.permute(order);
-    std::vector<double> scratch; // (swapped through: one allocation, see Particles::permute)
+    std::vector<double> scratch;
     auto apply = [&](std::vector<double>& v) {
-        if (v.size() != order.size()) return;
-        scratch.resize(order.size());
-        const long n = long(order.size());
-#pragma omp parallel for schedule(static) if (n > 8192)
-        for (long k = 0; k < n; ++k)
-            scratch[std::size_t(k)] = v[order[std::size_t(k)]];
-        v.swap(scratch);
+        if (v.size() == order.size()) reorder(v, order, scratch);
     };
     // Everything kept per particle, so that a rebuild may come at any pass of a step.
     apply(vx0_), apply(vz0_), apply(rho0_), apply(x0_), apply(z0_);
