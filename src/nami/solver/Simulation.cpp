@@ -130,12 +130,9 @@ void Simulation::removeOvertopped(const std::vector<char>& remove) {
     }
     if (keep.size() == pa_.size()) return;
     pa_.permute(keep); // a permutation onto a subset: compaction
+    std::vector<double> scratch;
     auto apply = [&](std::vector<double>& v) {
-        if (v.empty()) return;
-        std::vector<double> out(keep.size());
-        for (std::size_t k = 0; k < keep.size(); ++k)
-            out[k] = v[keep[k]];
-        v.swap(out);
+        if (!v.empty()) reorder(v, keep, scratch);
     };
     apply(vx0_), apply(vz0_), apply(rho0_), apply(ax_), apply(az_), apply(D_);
     indexPaddle();
