@@ -178,12 +178,13 @@ std::unique_ptr<PaddleMotion> readPaddleMotion(const Dictionary& d, double depth
                                                const std::string& caseDir) {
     const std::string type = d.getChoice("type", {"regular", "timeSeries"});
     if (type == "timeSeries") {
-        d.checkKeywords({"type", "file", "quantity", "depth", "activeAbsorption"});
+        d.checkKeywords({"type", "file", "quantity", "depth", "activeAbsorption",
+                         "volumeCompensation"});
         return readTimeSeries(d, d.getPositiveOrDefault("depth", depth), caseDir);
     }
     d.checkKeywords(
         {"type", "waveHeight", "wavePeriod", "depth", "rampPeriods", "secondOrder", "phase",
-         "stopTime", "activeAbsorption"});
+         "stopTime", "activeAbsorption", "volumeCompensation"});
     const double H = d.getPositive("waveHeight");
     const double T = d.getPositive("wavePeriod");
     const double h = d.getPositiveOrDefault("depth", depth);

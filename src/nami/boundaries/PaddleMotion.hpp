@@ -19,7 +19,8 @@
 //       Before the first time the paddle holds its first value, after the last its last.
 //       A third column, if present, is the elevation the motion is meant to make at the
 //       paddle face (fitWavemaker writes it); otherwise linear theory gives it.
-//   Either may add 'activeAbsorption yes;' (or a sub-dictionary): see ActiveAbsorption.
+//   Either may add 'activeAbsorption yes;' (or a sub-dictionary): see ActiveAbsorption,
+//   and 'volumeCompensation yes;' (likewise): see VolumeCompensation.
 //
 // Regular waves: S = H / m1 with m1 = pistonTransfer(kh) (Biesel), and
 //   X(t) = r(t) [ S/2 sin(w t + phase) + S2 sin(2 (w t + phase)) ],  S2 from Madsen.

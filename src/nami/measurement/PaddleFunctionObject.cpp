@@ -1,6 +1,7 @@
 // Function object 'paddle': the wavemaker's motion as it was run, into
-// postProcessing/<name>/<startTime>/paddle.dat (time X U Xabsorption): with active
-// absorption the paddle's motion is known only once run, and a laboratory logs it too.
+// postProcessing/<name>/<startTime>/paddle.dat (time X U Xabsorption Xcompensation): with
+// active absorption or volume compensation the paddle's motion is known only once run, and
+// a laboratory logs it too.
 //   paddle { type paddle; interval 0.02; }
 #include "nami/io/TableFile.hpp"
 #include "nami/solver/FunctionObject.hpp"
@@ -17,13 +18,13 @@ public:
           table_(postProcessingPath(ctx.caseDir, name, ctx.startTime, "paddle.dat")) {
         d.checkKeywords({"type", "interval"});
         table_.comment("Piston wavemaker: displacement X and velocity U as run, and the part of X "
-                       "that active absorption added [m, m/s]");
-        table_.comment("time\tX\tU\tXabsorption");
+                       "that active absorption and volume compensation added [m, m/s]");
+        table_.comment("time\tX\tU\tXabsorption\tXcompensation");
     }
     void execute(Simulation& sim, double time) override {
         if (!sim.hasPaddle()) return;
         table_.row({time, sim.paddleDisplacement(time), sim.paddleVelocity(time),
-                    sim.absorptionDisplacement(time)});
+                    sim.absorptionDisplacement(time), sim.compensationDisplacement(time)});
     }
 
 private:

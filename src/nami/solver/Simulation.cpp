@@ -121,14 +121,17 @@ std::string Simulation::restoreNeighbourOrigin(const NeighbourOrigin& o) {
 void Simulation::removeOvertopped(const std::vector<char>& remove) {
     std::vector<std::size_t> keep;
     keep.reserve(pa_.size());
+    double volume = 0; // per metre width
     for (std::size_t i = 0; i < pa_.size(); ++i) {
         if (remove[i] && pa_.isFluid(i)) {
             ++overtopped_;
+            volume += pa_.m[i] / prm_.eos.rho0;
             continue;
         }
         keep.push_back(i);
     }
     if (keep.size() == pa_.size()) return;
+    if (compensation_) compensation_->addVolume(volume);
     pa_.permute(keep); // a permutation onto a subset: compaction
     std::vector<double> scratch;
     auto apply = [&](std::vector<double>& v) {
@@ -198,9 +201,11 @@ void Simulation::densityRate() {
 }
 
 void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference,
-                           double referenceTime, std::unique_ptr<ActiveAbsorption> absorber) {
+                           double referenceTime, std::unique_ptr<ActiveAbsorption> absorber,
+                           std::unique_ptr<VolumeCompensation> compensation) {
     paddle_ = std::move(motion);
     absorber_ = paddle_ ? std::move(absorber) : nullptr;
+    compensation_ = paddle_ ? std::move(compensation) : nullptr;
     const double X = paddleDisplacement(time_);
     std::unordered_map<std::int64_t, double> referenceRest;
     if (reference && paddle_) {
@@ -235,22 +240,27 @@ void Simulation::indexPaddle() {
 
 double Simulation::paddleDisplacement(double t) const {
     if (!paddle_) return 0;
-    return paddle_->displacement(t) + (absorber_ ? absorber_->displacement(t) : 0.0);
+    return paddle_->displacement(t) + absorptionDisplacement(t) + compensationDisplacement(t);
 }
 
 double Simulation::paddleVelocity(double t) const {
-    return paddle_->velocity(t) + (absorber_ ? absorber_->velocity() : 0.0);
+    return paddle_->velocity(t) + (absorber_ ? absorber_->velocity() : 0.0) +
+           (compensation_ ? compensation_->velocity() : 0.0);
 }
 
 std::string Simulation::wavemakerStateEntries() const {
-    return absorber_ ? absorber_->stateEntries() : "";
+    std::string s;
+    if (absorber_) s += "activeAbsorption\n{\n" + absorber_->stateEntries() + "}\n";
+    if (compensation_) s += "volumeCompensation\n{\n" + compensation_->stateEntries() + "}\n";
+    return s;
 }
 
 // Paddle particles at X(t), moving with U(t); their acceleration enters the wall pressure.
 void Simulation::movePaddle(double t) {
     if (!paddle_) return;
     const double X = paddleDisplacement(t), U = paddleVelocity(t),
-                 A = paddle_->acceleration(t) + (absorber_ ? absorber_->acceleration() : 0.0);
+                 A = paddle_->acceleration(t) + (absorber_ ? absorber_->acceleration() : 0.0) +
+                     (compensation_ ? compensation_->acceleration() : 0.0);
     for (std::size_t k = 0; k < paddleIndex_.size(); ++k) {
         pa_.x[paddleIndex_[k]] = paddleRestX_[k] + X;
         pa_.vx[paddleIndex_[k]] = U;
@@ -273,6 +283,7 @@ void Simulation::step(double dt) {
         break;
     }
     time_ += dt;
+    if (compensation_) compensation_->advance(time_);
     if (absorber_) // the level the step has made, in front of the paddle where it now is
         absorber_->update(pa_, time_, faceRest_ + paddleDisplacement(time_), *paddle_);
     movePaddle(time_);

@@ -4,6 +4,7 @@
 #include "nami/boundaries/ActiveAbsorption.hpp"
 #include "nami/boundaries/DampingZone.hpp"
 #include "nami/boundaries/PaddleMotion.hpp"
+#include "nami/boundaries/VolumeCompensation.hpp"
 #include "nami/kernels/Kernels.hpp"
 #include "nami/neighbours/CellList.hpp"
 #include "nami/particles/Particles.hpp"
@@ -44,15 +45,24 @@ public:
     // On a restart, 'reference' (the particles at 'referenceTime', normally 0/) gives the
     // rest positions by id, so the paddle moves exactly as in the uninterrupted run.
     // 'absorber' (optional, its state already restored on a restart) corrects the motion so
-    // that waves coming back to the paddle are absorbed.
+    // that waves coming back to the paddle are absorbed; 'compensation' (optional, likewise)
+    // drifts it forward to make good the overtopped water that removeOvertopped takes out.
     void setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference = nullptr,
-                   double referenceTime = 0, std::unique_ptr<ActiveAbsorption> absorber = nullptr);
-    // The paddle's displacement X(t) (motion plus absorption correction); 0 without one.
+                   double referenceTime = 0, std::unique_ptr<ActiveAbsorption> absorber = nullptr,
+                   std::unique_ptr<VolumeCompensation> compensation = nullptr);
+    // The paddle's displacement X(t) (motion + absorption correction + volume drift); 0
+    // without one.
     bool hasPaddle() const { return paddle_ != nullptr; }
     double paddleDisplacement(double t) const;
     double paddleVelocity(double t) const;
     double absorptionDisplacement(double t) const { return absorber_ ? absorber_->displacement(t) : 0; }
-    // The absorber's restart entries ("" without one).
+    // The drift that makes good the removed volume (VolumeCompensation); 0 without it.
+    double compensationDisplacement(double t) const {
+        return compensation_ ? compensation_->displacement(t) : 0;
+    }
+    const VolumeCompensation* volumeCompensation() const { return compensation_.get(); }
+    // The restart entries of the absorber and the volume compensation, each a
+    // sub-dictionary ("" without either).
     std::string wavemakerStateEntries() const;
     void setDamping(const DampingZone& zone) { damping_ = zone; }
 
@@ -125,6 +135,7 @@ private:
     void indexPaddle(); // paddleIndex_ and paddleRestX_ for the order in memory
     double faceRest_ = 0;       // rest x of the paddle's front particles
     std::unique_ptr<ActiveAbsorption> absorber_;
+    std::unique_ptr<VolumeCompensation> compensation_;
     // Verlet list: neighbours within radius + skin, rebuilt when a particle has moved
     // skin/2 since the last build; particles are sorted by (cell, id) at each rebuild.
     double skin_ = 0;

@@ -138,13 +138,28 @@ std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, dou
         const Particles& still = reference ? *reference : pa;
         as.stillWaterLevel = waterSurfaceLevel(still, sim.settings().dx);
         const double dx = sim.settings().dx;
+        // Restart state: one sub-dictionary each (a flat 'wavemaker' is the absorber's alone,
+        // as files written before the volume compensation existed hold it).
+        const Dictionary* state = saved ? saved->wavemakerState() : nullptr;
+        const Dictionary* absorberState = state ? state->findDict("activeAbsorption") : nullptr;
+        if (state && !absorberState && !state->findDict("volumeCompensation") &&
+            !state->entries().empty())
+            absorberState = state;
         if (readActiveAbsorption(*wm, kernelRadius(sim.kernel()) + 0.5 * dx, motion->period(), as)) {
             absorber = std::make_unique<ActiveAbsorption>(as, sim.kernel(), rho0, dx);
-            if (const Dictionary* st = saved ? saved->wavemakerState() : nullptr)
-                absorber->restoreState(*st);
+            if (absorberState) absorber->restoreState(*absorberState);
             text += "Absorption: " + absorber->describe() + "\n";
         }
-        sim.setPaddle(motion, reference, ctl.startTime, std::move(absorber));
+        std::unique_ptr<VolumeCompensation> compensation;
+        VolumeCompensationSettings vs;
+        vs.depth = as.depth;
+        if (readVolumeCompensation(*wm, motion->period(), vs)) {
+            compensation = std::make_unique<VolumeCompensation>(vs);
+            if (const Dictionary* st = state ? state->findDict("volumeCompensation") : nullptr)
+                compensation->restoreState(*st);
+            text += "Volume    : " + compensation->describe() + "\n";
+        }
+        sim.setPaddle(motion, reference, ctl.startTime, std::move(absorber), std::move(compensation));
         text = "Wavemaker : " + motion->describe() + "\n" + text;
     } else if (dict->found("wavemaker")) {
         dict->fail("wavemaker", "expects a sub-dictionary { type regular|timeSeries; ... }");
@@ -518,6 +533,10 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     std::printf("Ledger: %zu fluid particles at the start = %zu in the domain + %zu overtopped + "
                 "%zu removed otherwise\n",
                 ledger.initial, ledger.inDomain, ledger.overtopped, ledger.removedOther);
+    if (const VolumeCompensation* c = sim.volumeCompensation())
+        std::printf("Volume compensation: %.6g m3/m removed; the paddle has drifted %.6g m forward "
+                    "to make it good (target %.6g m)\n",
+                    c->volume(), c->displacement(t), c->target());
     r.steps = step - steps0;
     r.endTime = t;
     r.wallSeconds = elapsed();

@@ -1,0 +1,119 @@
+// Issue #9: a 60 s verticalSeawall run (the tutorial's settings: regular waves, active
+// absorption, volume compensation) holds what sets the overtopping rate steady, at coarse
+// resolution (dx 0.04 m, 60 s, ~90 s on one core):
+// - the flume's water: the fluid left in the domain plus what the paddle's drift has
+//   displaced (depth x drift) is the initial volume, to within what the drift's follower
+//   still lags behind the removed volume; the paddle's particles have moved by it;
+// - its mean level: the mean of all gauges over 40-60 s is within 5 mm of that over
+//   10-30 s (without compensation the overtopped volume, ~0.1 m3/m more by then, spread
+//   over the ~5 m of flume, lowers it by ~2 cm);
+// - the waves: the mean height at gauge 6 over 40-60 s is within 5 % of that over 10-30 s.
+// The rate itself at this resolution is a few particles per wave; bench/seawallSteady
+// measures its steadiness at dx 0.02 m.
+#include "CaseRunner.hpp"
+
+#include "nami/io/ParticleVtk.hpp"
+#include "nami/io/TableReader.hpp"
+#include "nami/measurement/WaveStatistics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace nami;
+
+namespace {
+Table tableOf(const std::string& path) {
+    std::ifstream in(path);
+    return readTable(in, path);
+}
+
+double interpolate(const std::vector<double>& t, const std::vector<double>& y, double at) {
+    std::size_t k = 1;
+    while (k + 1 < t.size() && t[k] < at)
+        ++k;
+    const double w = (at - t[k - 1]) / (t[k] - t[k - 1]);
+    return y[k - 1] + std::clamp(w, 0.0, 1.0) * (y[k] - y[k - 1]);
+}
+
+double meanLevel(const Table& g, double from, double to) {
+    double sum = 0;
+    long n = 0;
+    for (std::size_t r = 0; r < g.rows(); ++r)
+        if (g.columns[0][r] >= from && g.columns[0][r] < to)
+            for (std::size_t c = 1; c < g.columns.size(); ++c)
+                sum += g.columns[c][r], ++n;
+    return sum / double(n);
+}
+
+double paddleMeanX(const Particles& pa) {
+    double sum = 0;
+    long n = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        if (pa.type[i] == int(ParticleType::Paddle)) sum += pa.x[i], ++n;
+    return sum / double(n);
+}
+} // namespace
+
+TEST(VerticalSeawall, SixtySecondsCompensatedFlumeKeepsItsWaterLevelAndWaves) {
+    const double dx = 0.04, depth = 0.5, tau = 1.6; // the paddle's depth; response = period
+    const std::string dir = test::prepareCase(
+        "verticalSeawall", "verticalSeawall_steady",
+        {{"constant/geometryDict", "dx", "0.04"}, {"system/controlDict", "endTime", "60"}});
+    { // log the paddle's motion as run
+        const std::string path = dir + "/system/controlDict";
+        std::ifstream in(path);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        std::string text = ss.str();
+        const std::size_t at = text.find("functions\n{\n");
+        ASSERT_NE(at, std::string::npos);
+        text.insert(at + 12, "    paddle { type paddle; interval 0.02; }\n");
+        std::ofstream(path) << text;
+    }
+    nami::generateCase(dir);
+    nami::runCase(dir);
+
+    const Table ov = tableOf(dir + "/postProcessing/overtopping/0/overtopping.dat");
+    const Table gauges = tableOf(dir + "/postProcessing/gauges/0/surfaceElevation.dat");
+    const Table paddle = tableOf(dir + "/postProcessing/paddle/0/paddle.dat");
+    ASSERT_EQ(paddle.columns.size(), 5u);
+    const Particles start = readParticlesVtu(dir + "/0/particles.vtu");
+    const Particles end = readParticlesVtu(dir + "/60/particles.vtu");
+
+    // Water: initial = in the domain + depth x drift, less the follower's lag (the removed
+    // volume's last ~6 tau, where its response kernel (s / tau^2) e^(-s/tau) holds 98 %).
+    const double removed = ov.columns[1].back();
+    const double drift = paddle.columns[4].back();
+    const double lagBound = removed - interpolate(ov.columns[0], ov.columns[1], 60 - 6 * tau) +
+                            0.02 * removed + dx * dx;
+    const double v0 = double(start.count(ParticleType::Fluid)) * dx * dx;
+    const double v1 = double(end.count(ParticleType::Fluid)) * dx * dx;
+    const double shortfall = v0 - (v1 + depth * drift);
+    // The paddle's particles moved by the whole displacement logged (motion + corrections).
+    const double moved = paddleMeanX(end) - paddleMeanX(start);
+
+    const double level1 = meanLevel(gauges, 10, 30), level2 = meanLevel(gauges, 40, 60);
+    const WaveStatistics h1 = zeroCrossingStatistics(gauges.columns[0], gauges.columns[6], 10, 30);
+    const WaveStatistics h2 = zeroCrossingStatistics(gauges.columns[0], gauges.columns[6], 40, 60);
+    const double q1 = (interpolate(ov.columns[0], ov.columns[1], 35) -
+                       interpolate(ov.columns[0], ov.columns[1], 10)) / 25;
+    const double q2 = (removed - interpolate(ov.columns[0], ov.columns[1], 35)) / 25;
+    std::printf("verticalSeawall 60 s, dx 0.04: removed %.4f m3/m, drift %.4f m (shortfall %.5f, "
+                "lag bound %.5f m3/m); paddle moved %.4f m, logged %.4f m; mean level %.2f -> "
+                "%.2f cm; H6 %.1f -> %.1f cm; q 10-35 s %.2e, 35-60 s %.2e m3/(m s)\n",
+                removed, drift, shortfall, lagBound, moved, paddle.columns[1].back(),
+                100 * level1, 100 * level2, 100 * h1.meanHeight, 100 * h2.meanHeight, q1, q2);
+
+    EXPECT_GT(removed, 0.05); // the case overtops: this test measures something
+    EXPECT_GE(shortfall, -dx * dx);
+    EXPECT_LE(shortfall, lagBound);
+    EXPECT_NEAR(moved, paddle.columns[1].back(), 1e-6);
+    EXPECT_GT(drift, 0.5 * removed / depth);
+    EXPECT_NEAR(level2, level1, 0.005);
+    EXPECT_NEAR(h2.meanHeight, h1.meanHeight, 0.05 * h1.meanHeight);
+}
