@@ -1,9 +1,9 @@
 #pragma once
 // VolumeCompensation: the paddle makes good the water that overtops the seawall and leaves
-// the computation. A short numerical flume loses that water from its own few metres (a 6 m
-// flume lost 9 % of it in 60 s), its level falls and the overtopping rate with it; a
-// laboratory flume is long enough for its level to stay, the overtopping fed by a slow
-// mean current toward the wall. The piston, which spans the depth h, displaces h of water
+// the computation. A short numerical flume loses that water from its own few metres (the
+// 6 m seawall flumes lose 11-14 % of theirs in 60 s), its level falls and the overtopping
+// rate with it; a laboratory flume is long enough for its level to stay, the overtopping
+// fed by a slow mean current toward the wall. The piston, which spans the depth h, displaces h of water
 // per metre it travels, so the paddle's mean position follows
 //     D(t) = V(t) / h        (V the volume per metre width removed up to t)
 // and moves at the mean overtopping rate over h: the current a long flume carries.
@@ -13,6 +13,8 @@
 // peak acceleration of dV / (h tau^2), ~1e-4 m/s^2 for one particle at dx 0.02 m).
 //   wavemaker { ...; volumeCompensation yes; }
 //   wavemaker { ...; volumeCompensation { responseTime 1.6; } }
+// Its state is restart state; a restart from a state written without it starts with no
+// drift and compensates only what is removed from then on.
 #include "nami/dictionary/Dictionary.hpp"
 
 #include <string>
