@@ -14,11 +14,11 @@
 
 #include "nami/io/ParticleVtk.hpp"
 #include "nami/io/TableReader.hpp"
+#include "nami/measurement/OvertoppingCounter.hpp"
 #include "nami/measurement/WaveStatistics.hpp"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -30,14 +30,6 @@ namespace {
 Table tableOf(const std::string& path) {
     std::ifstream in(path);
     return readTable(in, path);
-}
-
-double interpolate(const std::vector<double>& t, const std::vector<double>& y, double at) {
-    std::size_t k = 1;
-    while (k + 1 < t.size() && t[k] < at)
-        ++k;
-    const double w = (at - t[k - 1]) / (t[k] - t[k - 1]);
-    return y[k - 1] + std::clamp(w, 0.0, 1.0) * (y[k] - y[k - 1]);
 }
 
 double meanLevel(const Table& g, double from, double to) {
@@ -89,7 +81,7 @@ TEST(VerticalSeawall, SixtySecondsCompensatedFlumeKeepsItsWaterLevelAndWaves) {
     // volume's last ~6 tau, where its response kernel (s / tau^2) e^(-s/tau) holds 98 %).
     const double removed = ov.columns[1].back();
     const double drift = paddle.columns[4].back();
-    const double lagBound = removed - interpolate(ov.columns[0], ov.columns[1], 60 - 6 * tau) +
+    const double lagBound = 6 * tau * meanDischarge(ov.columns[0], ov.columns[1], 60 - 6 * tau, 60) +
                             0.02 * removed + dx * dx;
     const double v0 = double(start.count(ParticleType::Fluid)) * dx * dx;
     const double v1 = double(end.count(ParticleType::Fluid)) * dx * dx;
@@ -100,9 +92,8 @@ TEST(VerticalSeawall, SixtySecondsCompensatedFlumeKeepsItsWaterLevelAndWaves) {
     const double level1 = meanLevel(gauges, 10, 30), level2 = meanLevel(gauges, 40, 60);
     const WaveStatistics h1 = zeroCrossingStatistics(gauges.columns[0], gauges.columns[6], 10, 30);
     const WaveStatistics h2 = zeroCrossingStatistics(gauges.columns[0], gauges.columns[6], 40, 60);
-    const double q1 = (interpolate(ov.columns[0], ov.columns[1], 35) -
-                       interpolate(ov.columns[0], ov.columns[1], 10)) / 25;
-    const double q2 = (removed - interpolate(ov.columns[0], ov.columns[1], 35)) / 25;
+    const double q1 = meanDischarge(ov.columns[0], ov.columns[1], 10, 35);
+    const double q2 = meanDischarge(ov.columns[0], ov.columns[1], 35, 60);
     std::printf("verticalSeawall 60 s, dx 0.04: removed %.4f m3/m, drift %.4f m (shortfall %.5f, "
                 "lag bound %.5f m3/m); paddle moved %.4f m, logged %.4f m; mean level %.2f -> "
                 "%.2f cm; H6 %.1f -> %.1f cm; q 10-35 s %.2e, 35-60 s %.2e m3/(m s)\n",
