@@ -2,7 +2,8 @@
 // What every hard case of issue #8 must show, read from a finished run's folders: no
 // non-finite value, no fluid particle through a wall (past the wall particles' layers:
 // beyond a tank wall's surface, or inside a solid of constant/geometryDict, by more than
-// wallLayers dx; how far any got into the layers is reported), the particle ledger exact
+// wallLayers dx) nor into one (past the line of its first layer of particles, dx/2 inside
+// its surface: 'intoWalls'); how far any got in is reported), the particle ledger exact
 // (fluid at 0 = fluid at the end + overtopped), the energy budget (postProcessing/energy),
 // and the pressure field's checkerboard measure (measurement/PressureNoise) at every
 // snapshot.
@@ -26,6 +27,7 @@ namespace test {
 
 struct HardCaseCheck {
     std::size_t snapshots = 0, nonFinite = 0, throughWalls = 0; // particle-snapshots
+    std::size_t intoWalls = 0; // particle-snapshots deeper than dx/2 inside a wall
     double maxPenetration = 0; // deepest any fluid particle got past a wall's surface [m]
     std::size_t fluidStart = 0, fluidEnd = 0, overtopped = 0;
     double dx = 0, rho0gdx = 0;
@@ -82,6 +84,7 @@ inline HardCaseCheck inspectRun(
                     depth = std::max(depth, s.distanceToBoundary({pa.x[i], pa.z[i]}));
             c.maxPenetration = std::max(c.maxPenetration, depth);
             if (depth > layers) ++c.throughWalls;
+            if (depth > 0.5 * c.dx) ++c.intoWalls;
         }
         if (k == 0) {
             c.fluidStart = pa.count(ParticleType::Fluid);
@@ -108,12 +111,12 @@ inline HardCaseCheck inspectRun(
 }
 
 inline void printCheck(const std::string& label, const HardCaseCheck& c) {
-    std::printf("%s: to t = %g s, %zu snapshots; non-finite %zu, through a wall %zu (deepest "
-                "into a wall's layers %.2f dx); ledger %zu = %zu + %zu overtopped; energy %.6g -> "
+    std::printf("%s: to t = %g s, %zu snapshots; non-finite %zu, through a wall %zu, past a "
+                "wall's first layer %zu (deepest into a wall %.2f dx); ledger %zu = %zu + %zu overtopped; energy %.6g -> "
                 "%.6g J/m (max %+.3g above the start); pressure noise RMS %.3g rho0 g dx at the "
                 "end, worst %.3g at t = %g s\n",
                 label.c_str(), c.endTime, c.snapshots, c.nonFinite, c.throughWalls,
-                c.maxPenetration / c.dx, c.fluidStart, c.fluidEnd, c.overtopped, c.energyStart,
+                c.intoWalls, c.maxPenetration / c.dx, c.fluidStart, c.fluidEnd, c.overtopped, c.energyStart,
                 c.energyEnd,
                 c.energyMax - c.energyStart, c.endNoise / c.rho0gdx, c.worstNoise / c.rho0gdx,
                 c.worstNoiseTime);

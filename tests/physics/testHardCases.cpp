@@ -23,9 +23,17 @@ void expectRanSound(const test::HardCaseCheck& c, double endTime) {
     EXPECT_EQ(c.nonFinite, 0u);
     EXPECT_EQ(c.fluidStart, c.fluidEnd + c.overtopped) << "particle ledger";
 }
+// No fluid particle through a wall, nor past the line of its first layer (dx/2 inside the
+// surface): before the wall-contact term water got 0.6-1.4 dx deep into the walls of the
+// impact and the flare's crest.
+void expectWallsTight(const test::HardCaseCheck& c) {
+    EXPECT_EQ(c.throughWalls, 0u) << "fluid particle-snapshots past the wall layers";
+    EXPECT_EQ(c.intoWalls, 0u) << "fluid particle-snapshots past a wall's first layer (deepest "
+                               << c.maxPenetration / c.dx << " dx)";
+}
 void expectSound(const test::HardCaseCheck& c, double endTime) {
     expectRanSound(c, endTime);
-    EXPECT_EQ(c.throughWalls, 0u);
+    expectWallsTight(c);
     EXPECT_LT(c.worstNoise, c.rho0gdx) << "checkerboard pressure noise at t = " << c.worstNoiseTime;
 }
 } // namespace
@@ -53,7 +61,7 @@ TEST(HardCases, DamBreakImpactAndOverturningAtThreeResolutions) {
                     "Pa, at the end %.0f Pa)\n",
                     dx, c.worstNoise < c.rho0gdx ? "below" : "ABOVE", c.worstNoise, c.endNoise);
         expectRanSound(c, 1.98);
-        EXPECT_EQ(c.throughWalls, 0u) << "fluid particle-snapshots past the wall layers";
+        expectWallsTight(c);
         EXPECT_LT(c.energyMax - c.energyStart, 0.01 * available) << "energy gained";
         EXPECT_LT(c.energyEnd, c.energyStart) << "a breaking flow must dissipate";
         EXPECT_GT(c.energyEnd, previousEnd) << "dissipation grew as dx was halved";
@@ -201,7 +209,7 @@ TEST(HardCases, HighWaveOverAShallowMoundBreaksAndIsTransmitted) {
     const test::HardCaseCheck c = test::inspectRun(dir);
     test::printCheck("submergedMound dx 0.025", c);
     expectRanSound(c, 14);
-    EXPECT_EQ(c.throughWalls, 0u);
+    expectWallsTight(c);
     const std::string table = dir + "/postProcessing/gauges/0/surfaceElevation.dat";
     auto height = [&](int gauge) {
         const Series s = test::column(table, gauge);

@@ -1,12 +1,13 @@
-// Soak (issue #7): the verticalSeawall tutorial at dx = 5 cm for the paper's full 60 s.
+// Soak (issue #7): the verticalSeawall tutorial at dx = 4 cm for the paper's full 60 s.
 // It must run to its end (no blow-up, no particle escaping), overtop, keep the particle
 // ledger exact at every write (initial = in the domain + overtopped, nothing else
-// removed), and no fluid particle may get through a wall: in no saved snapshot is one
-// deeper inside the bed or the seawall than 1.5 dx from its wet face, i.e. past the
-// second layer of wall particles (layers sit at 0.5, 1.5, 2.5, 3.5 dx). Water pressed
-// into the first layer under impact (the crest's seaward corner) is counted and
-// reported; water under the bed's layers (the channel the generator once left at the
-// slope's toe: 1.8 dx deep) fails the test.
+// removed), and no fluid particle may get into a wall: in no saved snapshot is one deeper
+// inside the bed or the seawall than dx/2 from its wet face, the line of its first layer
+// of wall particles (layers sit at 0.5, 1.5, 2.5, 3.5 dx). Before the wall-contact term
+// (physics/PairTerms.hpp) water ran down inside the layers behind the crest, 34 positions
+// past the first layer and 1.37 dx deep at dx 5 cm, and the only overtopping at that
+// resolution came that way: with the walls tight dx 5 cm does not overtop at all, 4 cm
+// does.
 #include "CaseRunner.hpp"
 
 #include "nami/dictionary/DictionaryReader.hpp"
@@ -21,16 +22,17 @@
 
 using namespace nami;
 
-TEST(VerticalSeawall, CoarseSixtySecondsStableLedgerExactNoneThroughWalls) {
+TEST(VerticalSeawall, CoarseSixtySecondsStableLedgerExactNoneIntoWalls) {
+    const double dx = 0.04;
     const std::string dir =
         test::runTutorial("verticalSeawall", "verticalSeawall_soak",
-                          {{"constant/geometryDict", "dx", "0.05"},
+                          {{"constant/geometryDict", "dx", "0.04"},
                            {"system/controlDict", "endTime", "60"}});
     auto geometry = readDictionary(dir + "/constant/geometryDict", "constant/geometryDict");
     std::vector<Polygon> solids;
     const Dictionary& list = geometry->subDict("solids");
     for (const auto& e : list.entries())
-        solids.push_back(readSolid(*e->dict, dir, 0.0, 0.05));
+        solids.push_back(readSolid(*e->dict, dir, 0.0, dx));
     ASSERT_EQ(solids.size(), 2u);
 
     const auto times = listTimeDirectories(dir, "particles.vtu");
@@ -47,7 +49,7 @@ TEST(VerticalSeawall, CoarseSixtySecondsStableLedgerExactNoneThroughWalls) {
                     if (s.contains({pa.x[i], pa.z[i]})) {
                         const double depth = distanceToFaces(s, {pa.x[i], pa.z[i]}, faceless);
                         deepest = std::max(deepest, depth);
-                        inFirstLayer += depth > 0.5 * 0.05;
+                        inFirstLayer += depth > 0.5 * dx;
                     }
         RestartState st;
         if (t.time == 0) {
@@ -61,11 +63,12 @@ TEST(VerticalSeawall, CoarseSixtySecondsStableLedgerExactNoneThroughWalls) {
         overtopped = st.overtopped;
         ++snapshots;
     }
-    std::printf("verticalSeawall soak (dx 0.05, 60 s): %zu snapshots, %zu of %zu fluid particles "
+    std::printf("verticalSeawall soak (dx 0.04, 60 s): %zu snapshots, %zu of %zu fluid particles "
                 "overtopped; fluid positions deeper than dx/2 inside a solid: %zu, deepest "
                 "%.3f m (%.2f dx)\n",
-                snapshots, overtopped, initial, inFirstLayer, deepest, deepest / 0.05);
+                snapshots, overtopped, initial, inFirstLayer, deepest, deepest / dx);
     EXPECT_EQ(snapshots, 120u);
     EXPECT_GT(overtopped, 0u);
-    EXPECT_LT(deepest, 1.5 * 0.05);
+    EXPECT_EQ(inFirstLayer, 0u);
+    EXPECT_LT(deepest, 0.5 * dx);
 }

@@ -1,6 +1,8 @@
 // Issue #9: a 60 s verticalSeawall run (the tutorial's settings: regular waves, active
 // absorption, volume compensation) holds what sets the overtopping rate steady, at coarse
-// resolution (dx 0.04 m, 60 s, ~90 s on one core):
+// resolution (dx 0.025 m, 60 s, ~6 minutes on one core; at dx 0.04 m, 4 particles per
+// wave height, the tongue over the crest is a particle thick and, with the walls tight,
+// the overtopping stops after 40 s, so the wall reflects more and H at gauge 6 grows 9 %):
 // - the flume's water: the fluid left in the domain plus what the paddle's drift has
 //   displaced (depth x drift) is the initial volume, to within what the drift's follower
 //   still lags behind the removed volume; the paddle's particles have moved by it;
@@ -8,8 +10,8 @@
 //   10-30 s (without compensation the overtopped volume, ~0.1 m3/m more by then, spread
 //   over the ~5 m of flume, lowers it by ~2 cm);
 // - the waves: the mean height at gauge 6 over 40-60 s is within 5 % of that over 10-30 s.
-// The rate itself at this resolution is a few particles per wave; bench/seawallSteady
-// measures its steadiness at dx 0.02 m.
+// The rate itself (printed: q over 10-35 s and 35-60 s) is ~10 particles per wave at this
+// resolution; bench/seawallSteady measures its steadiness at dx 0.02 m.
 #include "CaseRunner.hpp"
 
 #include "nami/io/ParticleVtk.hpp"
@@ -52,10 +54,10 @@ double paddleMeanX(const Particles& pa) {
 } // namespace
 
 TEST(VerticalSeawall, SixtySecondsCompensatedFlumeKeepsItsWaterLevelAndWaves) {
-    const double dx = 0.04, depth = 0.5, tau = 1.6; // the paddle's depth; response = period
+    const double dx = 0.025, depth = 0.5, tau = 1.6; // the paddle's depth; response = period
     const std::string dir = test::prepareCase(
         "verticalSeawall", "verticalSeawall_steady",
-        {{"constant/geometryDict", "dx", "0.04"}, {"system/controlDict", "endTime", "60"}});
+        {{"constant/geometryDict", "dx", "0.025"}, {"system/controlDict", "endTime", "60"}});
     { // log the paddle's motion as run
         const std::string path = dir + "/system/controlDict";
         std::ifstream in(path);
@@ -94,7 +96,7 @@ TEST(VerticalSeawall, SixtySecondsCompensatedFlumeKeepsItsWaterLevelAndWaves) {
     const WaveStatistics h2 = zeroCrossingStatistics(gauges.columns[0], gauges.columns[6], 40, 60);
     const double q1 = meanDischarge(ov.columns[0], ov.columns[1], 10, 35);
     const double q2 = meanDischarge(ov.columns[0], ov.columns[1], 35, 60);
-    std::printf("verticalSeawall 60 s, dx 0.04: removed %.4f m3/m, drift %.4f m (shortfall %.5f, "
+    std::printf("verticalSeawall 60 s, dx 0.025: removed %.4f m3/m, drift %.4f m (shortfall %.5f, "
                 "lag bound %.5f m3/m); paddle moved %.4f m, logged %.4f m; mean level %.2f -> "
                 "%.2f cm; H6 %.1f -> %.1f cm; q 10-35 s %.2e, 35-60 s %.2e m3/(m s)\n",
                 removed, drift, shortfall, lagBound, moved, paddle.columns[1].back(),

@@ -4,6 +4,8 @@
 //   r_ab = r_a - r_b, gradW = r_ab * F (F = kernel gradFactor, F <= 0).
 #include "nami/physics/SchemeSettings.hpp"
 
+#include <cmath>
+
 namespace nami {
 
 // Pressure term P_ab of  dv_a/dt = -sum_b m_b P_ab grad_a W_ab, from per-particle
@@ -23,6 +25,33 @@ inline double artificialViscosity(double vDotR, double r2, double h, double cMea
     if (vDotR >= 0) return 0;
     const double mu = h * vDotR / (r2 + 0.01 * h * h);
     return (-alpha * cMean * mu + beta * mu * mu) / rhoMean;
+}
+
+// Wall contact: a fluid particle closer than r0 to a wall particle is pushed straight
+// away from it, with a spring and a dashpot:
+//     a = (c0^2 / r0) (1 - r/r0)^2 - gamma(r) v_n,   gamma = 2 sqrt(2) (c0/r0) sqrt(1 - r/r0),
+// r < r0 (0.7 dx), v_n the pair's relative velocity along r_ab (negative: approaching).
+// The spring is stiff, smooth (zero at r0) and the step the sound speed sets holds it
+// (stiffness 2 c0^2 (1 - r/r0) / r0^2, omega dt ~ 1 < 2); the dashpot damps it critically,
+// so water thrown at a wall stops there instead of bouncing off (an elastic contact
+// launched 5 m/s splashes off a dry slope). Needed because the kernel gradient vanishes
+// as two particles meet (Wendland C2: its peak lies at r = h/2): a fluid particle squeezed
+// into a wall particle's place, at a concave corner or as a thin sheet over a crest, feels
+// no pressure force from it and slips through the layers. In a settled flow no fluid
+// particle comes that close (the nearest lies ~dx from the wall's first layer).
+// The pass sums it over a particle's wall neighbours and keeps the sum's component along
+// the wall's normal only, and only where it pushes outward (Interactions.hpp:
+// projectOnWallNormal): it never pulls, and it does not hold water in the dips between
+// wall particles.
+// Spring factor s (a = s (r_a - r_b)) and dashpot rate gamma [1/s]; 0 beyond r0.
+inline double wallContactFactor(double r2, double r0, double strength) {
+    if (r2 >= r0 * r0 || r2 <= 0) return 0;
+    const double r = std::sqrt(r2), gap = 1 - r / r0;
+    return strength * gap * gap / r;
+}
+inline double wallContactDamping(double r2, double r0, double rate) {
+    if (r2 >= r0 * r0 || r2 <= 0) return 0;
+    return rate * std::sqrt(1 - std::sqrt(r2) / r0);
 }
 
 } // namespace nami

@@ -26,13 +26,15 @@ std::string SchemeSettings::describe() const {
     std::ostringstream s;
     s << "scheme " << preset << ": kernel " << kernel << ", h " << h << " m, momentum "
       << momentumName() << ", integrator " << integratorName() << ", artificialViscosity alpha "
-      << alpha << " beta " << beta << ", densityDiffusion delta " << delta;
+      << alpha << " beta " << beta << ", densityDiffusion delta " << delta << ", wallContact "
+      << (contactRadius > 0 ? "radius " + std::to_string(contactRadius).substr(0, 4) + " dx"
+                            : std::string("off"));
     return s.str();
 }
 
 SchemeSettings readSchemeSettings(const Dictionary& d, double dx) {
     d.checkKeywords({"scheme", "kernel", "h", "hdx", "kernelRadius", "momentum", "integrator",
-                     "artificialViscosity", "densityDiffusion"});
+                     "artificialViscosity", "densityDiffusion", "wallContact"});
     SchemeSettings s;
     s.preset = d.getChoiceOrDefault("scheme", {"paper", "standard"}, "paper");
     if (s.preset == "standard") {
@@ -77,6 +79,15 @@ SchemeSettings readSchemeSettings(const Dictionary& d, double dx) {
         s.delta = dd->getNonNegativeOrDefault("delta", 0.1);
     } else if (d.found("densityDiffusion")) {
         d.fail("densityDiffusion", "expects a sub-dictionary { delta ...; }");
+    }
+    if (const Dictionary* wc = d.findDict("wallContact")) {
+        wc->checkKeywords({"radius"});
+        s.contactRadius = wc->getPositiveOrDefault("radius", s.contactRadius);
+        if (s.contactRadius > 1)
+            wc->fail("radius", "must not exceed 1 (dx): the settled nearest spacing to a wall "
+                               "particle is dx, and the contact must not act there");
+    } else if (d.found("wallContact") && !d.get<bool>("wallContact")) {
+        s.contactRadius = 0;
     }
     return s;
 }

@@ -13,6 +13,9 @@
 //   artificialViscosity { alpha 0.01; beta 0; }   Monaghan (1992); fluid-fluid only
 //   densityDiffusion    { delta 0.1; }            Molteni-Colagrossi with Fourtakas' (2019)
 //                                                 hydrostatic correction; fluid-fluid only
+//   wallContact   yes | no | { radius 0.7; }     short-range push of a fluid particle off a
+//                                                 wall particle closer than radius x dx
+//                                                 (PairTerms.hpp); default yes, radius 0.7
 //
 //   preset   momentum          integrator          alpha  delta
 //   paper    energyConserving  symplecticEuler     0      0
@@ -34,6 +37,7 @@ struct SchemeSettings {
     IntegratorKind integrator = IntegratorKind::SymplecticEuler;
     double alpha = 0, beta = 0; // artificial viscosity
     double delta = 0;           // density diffusion (0: off)
+    double contactRadius = 0.7; // wall contact radius / dx (0: off)
 
     std::string momentumName() const;
     std::string integratorName() const;

@@ -21,6 +21,7 @@ struct InteractionParams {
     Vec2 g{0, -9.81};
     double alpha = 0, beta = 0;
     double diffusion = 0; // delta h c0, 0 = off
+    double contactRadius = 0, contactStrength = 0; // wall contact r0 [m], c0^2/r0; 0 = off
 };
 
 // Fluid pressures from the equation of state.
@@ -81,11 +82,37 @@ struct ParticleFactors {
     }
 };
 
-// Acceleration of fluid particles (momentum equation + gravity); returns max |a|.
+// The wall-contact push (cx, cz) of fluid particle a, kept along the wall's outward normal
+// only, and only if it points outward (the dashpot may brake a particle leaving the wall,
+// never pull it back): n = -grad sum_w W(r_aw), the gradient of the wall particles' kernel sum, smooth
+// along a wall (the kernel spans four of its particles). The pairs' radial pushes alone
+// would leave wells between neighbouring wall particles (0.2 dx deep) that hold a thin
+// film on a gentle slope; without their tangential part a film slides as on the smooth
+// frictionless wall the boundary stands for.
+template <class K>
+inline void projectOnWallNormal(int a, const double* x, const double* z, const int* type,
+                                const int* start, const std::int16_t* offset, const K& kernel,
+                                double& cx, double& cz) {
+    double nx = 0, nz = 0;
+    for (int k = start[a]; k < start[a + 1]; ++k) {
+        const int b = a + offset[k];
+        if (type[b] == 0) continue;
+        const double dx = x[a] - x[b], dz = z[a] - z[b];
+        const double F = kernel.gradFactor(std::sqrt(dx * dx + dz * dz)); // <= 0
+        nx -= F * dx, nz -= F * dz;
+    }
+    const double n2 = nx * nx + nz * nz;
+    const double along = n2 > 0 ? (cx * nx + cz * nz) / n2 : 0.0;
+    cx = along > 0 ? along * nx : 0.0;
+    cz = along > 0 ? along * nz : 0.0;
+}
+
+// Acceleration of fluid particles (momentum equation + gravity, + wall contact); returns
+// max |a|. 'contacts' counts the fluid particles that felt the wall-contact term.
 template <class K, MomentumForm M>
 double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K& kernel,
                            const InteractionParams& prm, const ParticleFactors& f,
-                           std::vector<double>& ax, std::vector<double>& az) {
+                           std::vector<double>& ax, std::vector<double>& az, long& contacts) {
     const int n = int(pa.size());
     const int* __restrict start = nl.start().data();
     const std::int16_t* __restrict offset = nl.offsets().data();
@@ -98,8 +125,11 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
     const int* __restrict type = pa.type.data();
     const double h = kernel.h;
     const bool viscous = prm.alpha > 0 || prm.beta > 0;
+    const double r0 = prm.contactRadius, r02 = r0 * r0, strength = prm.contactStrength;
+    const double dampingRate = r0 > 0 ? 2 * std::sqrt(2 * strength / r0) : 0; // 2 sqrt2 c0/r0
     double maxA2 = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : maxA2)
+    long touched = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : maxA2) reduction(+ : touched)
     for (int a = 0; a < n; ++a) {
         if (type[a] != 0) {
             ax[a] = az[a] = 0;
@@ -108,13 +138,20 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
         const double xa = x[a], za = z[a], pA = p[a], rhoA = rho[a];
         const double invRhoA = invRho[a], pOverRho2A = pOverRho2[a];
         const double cA = viscous ? c[a] : 0;
-        double sx = 0, sz = 0;
+        double sx = 0, sz = 0, cx = 0, cz = 0;
         for (int k = start[a]; k < start[a + 1]; ++k) {
             const int b = a + offset[k];
             const double dx = xa - x[b], dz = za - z[b];
             const double r2 = dx * dx + dz * dz;
             const double F = kernel.gradFactor(std::sqrt(r2));
             double P = pressureTerm<M>(pA, invRhoA, pOverRho2A, p[b], invRho[b], pOverRho2[b]);
+            if (r2 < r02 && type[b] != 0) { // rare: only where a wall would leak
+                const double vDotR = (vx[a] - vx[b]) * dx + (vz[a] - vz[b]) * dz;
+                const double s = wallContactFactor(r2, r0, strength) -
+                                 wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
+                cx += s * dx;
+                cz += s * dz;
+            }
             if (viscous && type[b] == 0) {
                 const double vDotR = (vx[a] - vx[b]) * dx + (vz[a] - vz[b]) * dz;
                 const double cMean = 0.5 * (cA + c[b]);
@@ -125,10 +162,15 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
             sx += s * dx;
             sz += s * dz;
         }
-        ax[a] = -sx + prm.g.x;
-        az[a] = -sz + prm.g.z;
+        if (cx != 0 || cz != 0) { // rare: a few particles a step
+            ++touched;
+            projectOnWallNormal(a, x, z, type, start, offset, kernel, cx, cz);
+        }
+        ax[a] = -sx + cx + prm.g.x;
+        az[a] = -sz + cz + prm.g.z;
         maxA2 = std::max(maxA2, ax[a] * ax[a] + az[a] * az[a]);
     }
+    contacts += touched;
     return std::sqrt(maxA2);
 }
 
@@ -150,7 +192,8 @@ struct DensityRateFactors {
 };
 
 // Density rate of fluid particles, with the velocities currently in 'pa':
-//   D_a = sum_b m_b (v_a - v_b) . grad_a W_ab  (+ density diffusion, fluid pairs).
+//   D_a = sum_b m_b (v_a - v_b) . grad_a W_ab  (+ density diffusion, fluid pairs);
+// 0 for a particle with no fluid neighbour (a drop in the air).
 // The hydrostatic density difference removed from the diffusion is the local one,
 //   rho^H_b - rho^H_a = g (z_a - z_b) (rho/c^2)_mean,
 // exact to first order at any depth and antisymmetric in a, b (mass is conserved).
@@ -172,6 +215,7 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
     const double halfG = -0.5 * prm.g.z;
     const double twoCoefficient = 2 * prm.diffusion; // 2 delta h c0
     const double eps2 = 0.01 * h * h;
+    const double radius2 = kernel.radius() * kernel.radius();
 #pragma omp parallel for schedule(dynamic, 256)
     for (int a = 0; a < n; ++a) {
         if (type[a] != 0) {
@@ -181,11 +225,13 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
         const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], rhoA = rho[a];
         const double rhoOverC2A = Diffusion ? rhoOverC2[a] : 0;
         double sum = 0;
+        int fluidNeighbours = 0;
         for (int k = start[a]; k < start[a + 1]; ++k) {
             const int b = a + offset[k];
             const double dx = xa - x[b], dz = za - z[b];
             const double r2 = dx * dx + dz * dz;
             const double F = kernel.gradFactor(std::sqrt(r2));
+            fluidNeighbours += type[b] == 0 && r2 < radius2;
             double term = m[b] * ((vxa - vx[b]) * dx + (vza - vz[b]) * dz);
             if constexpr (Diffusion) {
                 // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
@@ -198,7 +244,10 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
             }
             sum += term * F;
         }
-        D[a] = sum;
+        // A particle with no fluid particle within its kernel is a drop in the air: the
+        // sum, over wall particles alone, says nothing of its volume (a drop hopping down
+        // a dry slope drove it below 0.7 rho0), so it keeps the density it left with.
+        D[a] = fluidNeighbours > 0 ? sum : 0.0;
     }
 }
 

@@ -15,6 +15,9 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     prm_.alpha = settings.scheme.alpha;
     prm_.beta = settings.scheme.beta;
     prm_.diffusion = settings.scheme.delta * settings.scheme.h * settings.eos.c0;
+    prm_.contactRadius = settings.scheme.contactRadius * settings.dx;
+    prm_.contactStrength =
+        prm_.contactRadius > 0 ? settings.eos.c0 * settings.eos.c0 / prm_.contactRadius : 0;
     const std::size_t n = pa_.size();
     ax_.assign(n, 0), az_.assign(n, 0), D_.assign(n, 0);
     initialFluid_ = pa_.count(ParticleType::Fluid);
@@ -170,10 +173,10 @@ void Simulation::interact(bool forces, bool density) {
                 maxAcc_ =
                     settings_.scheme.momentum == MomentumForm::EnergyConserving
                         ? computeAcceleration<std::decay_t<decltype(k)>,
-                                              MomentumForm::EnergyConserving>(pa_, nl_, k, prm_,
-                                                                              factors_, ax_, az_)
+                                              MomentumForm::EnergyConserving>(
+                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_)
                         : computeAcceleration<std::decay_t<decltype(k)>, MomentumForm::Monaghan>(
-                              pa_, nl_, k, prm_, factors_, ax_, az_);
+                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_);
             }
         },
         kernel_);

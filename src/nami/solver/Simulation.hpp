@@ -95,6 +95,9 @@ public:
     void releaseNeighbourList();
     // Largest fluid acceleration of the last force pass (it limits the next step).
     double maxAcceleration() const { return maxAcc_; }
+    // Fluid particle-evaluations that felt the wall-contact term (PairTerms.hpp) so far:
+    // how often a wall would otherwise have been pressed into (0 in a settled flow).
+    long wallContacts() const { return wallContacts_; }
     void setMaxAcceleration(double a) { maxAcc_ = a; }
     // The fluid particle with the largest acceleration: id, position, speed, for messages.
     std::string describeMostAccelerated() const;
@@ -126,6 +129,7 @@ private:
     double paddleAcceleration_ = 0; // of the paddle's particles (the other walls are fixed)
     std::vector<double> x0_, z0_, vx0_, vz0_, rho0_; // start-of-step copies (two-stage schemes)
     double maxAcc_ = 0;
+    long wallContacts_ = 0;
     double domainX0_ = -1e300, domainX1_ = 1e300, domainZ0_ = -1e300; // walls' box + margin
     double time_ = 0;
     std::shared_ptr<const PaddleMotion> paddle_;

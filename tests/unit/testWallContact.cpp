@@ -1,0 +1,107 @@
+// The wall-contact term (physics/PairTerms.hpp): a = (c0^2/r0) (1 - r/r0)^2 away from a
+// wall particle closer than r0, and its reading from system/sphSchemes.
+#include "nami/dictionary/DictionaryReader.hpp"
+#include "nami/physics/PairTerms.hpp"
+#include "nami/physics/SchemeSettings.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+using namespace nami;
+
+namespace {
+// |a| from the factor s: a = s (r_a - r_b), so |a| = s r.
+double magnitude(double r, double r0, double strength) {
+    return wallContactFactor(r * r, r0, strength) * r;
+}
+} // namespace
+
+TEST(WallContact, ActsOnlyCloserThanItsRadiusAndGrowsSmoothlyInward) {
+    const double r0 = 0.014, strength = 400.0 / r0; // c0 20 m/s, dx 0.02
+    EXPECT_EQ(magnitude(r0, r0, strength), 0.0);
+    EXPECT_EQ(magnitude(1.5 * r0, r0, strength), 0.0);
+    EXPECT_EQ(magnitude(0.02, r0, strength), 0.0); // the settled spacing dx: never acts there
+    EXPECT_EQ(wallContactFactor(0.0, r0, strength), 0.0); // coincident: no direction, no push
+    // (1 - r/r0)^2 c0^2 / r0 at a quarter, half and three quarters of the radius
+    for (double f : {0.25, 0.5, 0.75})
+        EXPECT_NEAR(magnitude(f * r0, r0, strength), strength * (1 - f) * (1 - f),
+                    1e-9 * strength);
+    double previous = 0;
+    for (int k = 99; k >= 1; --k) { // monotone: the closer, the harder
+        const double a = magnitude(k * r0 / 100, r0, strength);
+        EXPECT_GT(a, previous);
+        previous = a;
+    }
+    // Smooth onset: just inside r0 it is second order in the gap (no jump in force).
+    EXPECT_LT(magnitude(0.999 * r0, r0, strength), 2e-6 * strength);
+}
+
+TEST(WallContact, StoresTheWorkOfAPotentialThatStopsAnyFlowInTheFlume) {
+    // The work to push a particle from r0 to the wall particle, per unit mass, is
+    // c0^2 / 3 (integral of (1 - s)^2 over s from 0 to 1, times c0^2): a particle arriving
+    // at speed v stops after a depth r0 (1 - (1 - 3 v^2 / (2 c0^2))^(1/3)), ~ r0 v^2 / (2 c0^2).
+    const double c0 = 22.0, r0 = 0.7 * 0.025, strength = c0 * c0 / r0;
+    const int n = 100000;
+    double work = 0;
+    for (int k = 0; k < n; ++k) {
+        const double r = (k + 0.5) * r0 / n;
+        work += magnitude(r, r0, strength) * r0 / n;
+    }
+    EXPECT_NEAR(work, c0 * c0 / 3, 1e-6 * c0 * c0);
+    const double v = 7.0; // the fastest jets of the seawall cases
+    const double depth = r0 * (1 - std::cbrt(1 - 3 * v * v / (2 * c0 * c0)));
+    EXPECT_LT(depth, 0.1 * r0); // stopped within a tenth of its radius
+}
+
+TEST(WallContact, CriticallyDampedWaterThrownAtAWallStopsThereWithoutBouncing) {
+    // One fluid particle driven at a wall particle along the line joining them, spring +
+    // dashpot integrated by symplectic Euler at the step the sound speed sets
+    // (0.2 h / c0, h = 2 dx): it must stop short of the wall particle, and leave (the
+    // spring pushes it back out to r0) far slower than it came: water does not bounce.
+    // Without the dashpot it leaves at the speed it came (restitution 1); critical damping
+    // of a linear spring would give 0, of this one (stiffness growing with the depth, the
+    // dashpot tuned to it at each depth) about 0.1: required below a fifth.
+    const double dx = 0.025, c0 = 22.0, r0 = 0.7 * dx, strength = c0 * c0 / r0;
+    const double rate = 2 * std::sqrt(2 * strength / r0), dt = 0.2 * 2 * dx / c0;
+    for (double v0 : {0.5, 2.0, 7.0}) {
+        double r = r0, v = -v0, closest = r0;
+        for (int k = 0; k < 100000 && r <= r0; ++k) {
+            const double r2 = r * r;
+            const double a = wallContactFactor(r2, r0, strength) * r -
+                             wallContactDamping(r2, r0, rate) * v;
+            v += dt * std::max(a, 0.0); // the pass never lets it pull
+            r += dt * v;
+            closest = std::min(closest, r);
+        }
+        EXPECT_GT(closest, 0.3 * r0) << "v0 " << v0; // never reaches the wall particle
+        EXPECT_GE(v, 0.0) << "v0 " << v0;            // pushed back out ...
+        EXPECT_LT(v, 0.2 * v0) << "v0 " << v0;       // ... at a fifth of its speed at most
+        std::printf("wall contact, v0 %.1f m/s: closest %.2f r0, restitution %.3f\n", v0,
+                    closest / r0, v / v0);
+    }
+}
+
+TEST(WallContact, ReadFromSphSchemes) {
+    const double dx = 0.02;
+    auto parse = [&](const std::string& text) {
+        return readSchemeSettings(*parseDictionary(text, "system/sphSchemes"), dx);
+    };
+    EXPECT_DOUBLE_EQ(parse("scheme paper;").contactRadius, 0.7); // on by default
+    EXPECT_DOUBLE_EQ(parse("wallContact yes;").contactRadius, 0.7);
+    EXPECT_DOUBLE_EQ(parse("wallContact no;").contactRadius, 0.0);
+    EXPECT_DOUBLE_EQ(parse("wallContact { radius 0.5; }").contactRadius, 0.5);
+    EXPECT_NE(parse("wallContact no;").describe().find("wallContact off"), std::string::npos);
+    try {
+        parse("\nwallContact { radius 1.2; }");
+        FAIL() << "a radius beyond dx was accepted";
+    } catch (const std::exception& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("system/sphSchemes"), std::string::npos) << what;
+        EXPECT_NE(what.find("radius"), std::string::npos) << what;
+    }
+    EXPECT_ANY_THROW(parse("wallContact { range 0.5; }"));
+    EXPECT_ANY_THROW(parse("wallContact maybe;"));
+}
