@@ -84,8 +84,8 @@ struct ParticleFactors {
 
 // The wall-contact push (cx, cz) of fluid particle a, kept along the wall's outward normal
 // only, and only if it points outward (the dashpot may brake a particle leaving the wall,
-// never pull it back): n = -grad sum_w W(r_aw), the gradient of the wall particles' kernel sum, smooth
-// along a wall (the kernel spans four of its particles). The pairs' radial pushes alone
+// never pull it back): n = -grad sum_w W(r_aw), the gradient of the wall particles' kernel
+// sum, smooth along a wall (the kernel spans four of its particles). The pairs' radial pushes alone
 // would leave wells between neighbouring wall particles (0.2 dx deep) that hold a thin
 // film on a gentle slope; without their tangential part a film slides as on the smooth
 // frictionless wall the boundary stands for.
