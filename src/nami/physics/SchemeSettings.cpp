@@ -26,9 +26,11 @@ std::string SchemeSettings::describe() const {
     std::ostringstream s;
     s << "scheme " << preset << ": kernel " << kernel << ", h " << h << " m, momentum "
       << momentumName() << ", integrator " << integratorName() << ", artificialViscosity alpha "
-      << alpha << " beta " << beta << ", densityDiffusion delta " << delta << ", wallContact "
-      << (contactRadius > 0 ? "radius " + std::to_string(contactRadius).substr(0, 4) + " dx"
-                            : std::string("off"));
+      << alpha << " beta " << beta << ", densityDiffusion delta " << delta << ", wallContact ";
+    if (contactRadius > 0)
+        s << "radius " << contactRadius << " dx";
+    else
+        s << "off";
     return s.str();
 }
 

@@ -537,11 +537,10 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
         std::printf("Volume compensation: %.6g m3/m removed; the paddle has drifted %.6g m forward "
                     "to make it good (target %.6g m)\n",
                     c->volume(), c->displacement(t), c->target());
-    r.wallContacts = sim.wallContacts();
     if (sim.settings().scheme.contactRadius > 0)
         std::printf("Wall contact: %ld fluid particle-evaluations pushed off a wall particle "
                     "closer than %g dx\n",
-                    r.wallContacts, sim.settings().scheme.contactRadius);
+                    sim.wallContacts(), sim.settings().scheme.contactRadius);
     r.steps = step - steps0;
     r.endTime = t;
     r.wallSeconds = elapsed();

@@ -19,7 +19,6 @@ struct RunSummary {
     long steps = 0;
     double endTime = 0, wallSeconds = 0;
     std::size_t particles = 0, fluidParticles = 0;
-    long wallContacts = 0; // fluid particle-evaluations the wall-contact term acted on
     int stopSignal = 0;      // SIGINT/SIGTERM that ended the run early, 0 if none
     bool stoppedEarly = false; // by a signal or a stopAt edit
 };
