@@ -61,6 +61,18 @@ inline std::string runTutorial(const std::string& tutorial, const std::string& r
     return dir;
 }
 
+// tutorials/waveFlume cut to 10.8 m (3.5 wavelengths, absorbed over the last one) with
+// the gauges beyond it removed, plus 'more' edits.
+inline std::vector<Edit> shortWaveFlume(std::vector<Edit> more) {
+    std::vector<Edit> e = {{"constant/geometryDict", "max", "(10.8 0.8)"},
+                           {"constant/waveProperties", "xStart", "7.7"},
+                           {"constant/waveProperties", "xEnd", "10.8"}};
+    for (const char* g : {"G4", "G5", "G6", "G7", "G8"})
+        e.push_back({"system/controlDict", g, ""});
+    e.insert(e.end(), more.begin(), more.end());
+    return e;
+}
+
 inline nami::Series column(const std::string& table, int c) {
     return nami::readTableColumns(table, 0, c);
 }

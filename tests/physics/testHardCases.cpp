@@ -226,3 +226,40 @@ TEST(HardCases, HighWaveOverAShallowMoundBreaksAndIsTransmitted) {
                 H1, H2, H3, H3 / H1, H1, formula, c.worstNoise < c.rho0gdx ? "below" : "ABOVE");
     EXPECT_LT(H3 / H1, 0.8) << "the mound took no energy out of the waves";
 }
+
+// The standard scheme (Monaghan's form, artificial viscosity, predictor-corrector) beside
+// the moving paddle: the regular waves of tutorials/waveFlume (H 0.1 m, T 1.6 s, h 0.5 m) on
+// a short flume at dx 0.04 m for 8 s (five periods). The flow's fastest particle may not
+// outrun twice the linear crest orbital velocity, pi H / T coth(kh) (0.26 m/s; the piston
+// itself moves at 0.2 m/s at most), and no particle may get into a wall. Before the
+// predictor-corrector released the wall contact on the start-of-step velocity, bed
+// particles at the paddle's foot slipped under the bed's first layer and reached 1.9 m/s;
+// this run stopped itself at 6.54 s (a bed particle at the foot at 0.70 rho0).
+TEST(HardCases, StandardSchemeAtThePaddleKeepsToTheWaves) {
+    const double H = 0.1, T = 1.6, depth = 0.5, g = 9.81, omega = 2 * M_PI / T;
+    double k = omega * omega / g; // deep-water start; Newton on omega^2 = g k tanh(k h)
+    for (int i = 0; i < 50; ++i) {
+        const double t = std::tanh(k * depth);
+        k -= (g * k * t - omega * omega) / (g * t + g * k * depth * (1 - t * t));
+    }
+    const double crestSpeed = M_PI * H / T / std::tanh(k * depth);
+    const std::string dir = test::runTutorial(
+        "waveFlume", "hard_waveFlumeStandard",
+        test::shortWaveFlume({{"constant/geometryDict", "dx", "0.04"},
+                              {"system/sphSchemes", "scheme", "standard"},
+                              {"system/controlDict", "endTime", "8"},
+                              {"system/controlDict", "writeInterval", "0.1"}}));
+    double maxSpeed = 0, maxSpeedTime = 0;
+    const test::HardCaseCheck c = test::inspectRun(dir, [&](double t, const Particles& pa) {
+        for (std::size_t i = 0; i < pa.size(); ++i)
+            if (pa.isFluid(i) && std::hypot(pa.vx[i], pa.vz[i]) > maxSpeed)
+                maxSpeed = std::hypot(pa.vx[i], pa.vz[i]), maxSpeedTime = t;
+    });
+    test::printCheck("waveFlume standard scheme dx 0.04", c);
+    std::printf("waveFlume standard scheme: fastest fluid particle %.3f m/s at t = %g s "
+                "(linear crest orbital velocity %.3f m/s)\n",
+                maxSpeed, maxSpeedTime, crestSpeed);
+    expectRanSound(c, 8);
+    expectWallsTight(c);
+    EXPECT_LT(maxSpeed, 2 * crestSpeed);
+}

@@ -19,18 +19,10 @@
 using namespace nami;
 
 TEST(WaveFlume, WaveHeightOneWavelengthFromPaddle) {
-    const std::string dir = test::runTutorial("waveFlume", "waveFlume_short",
-                                              {{"constant/geometryDict", "max", "(10.8 0.8)"},
-                                               {"constant/waveProperties", "xStart", "7.7"},
-                                               {"constant/waveProperties", "xEnd", "10.8"},
-                                               {"system/controlDict", "endTime", "12"},
-                                               {"system/controlDict", "writeInterval", "0.5"},
-                                               // gauges beyond the shortened tank
-                                               {"system/controlDict", "G4", ""},
-                                               {"system/controlDict", "G5", ""},
-                                               {"system/controlDict", "G6", ""},
-                                               {"system/controlDict", "G7", ""},
-                                               {"system/controlDict", "G8", ""}});
+    const std::string dir = test::runTutorial(
+        "waveFlume", "waveFlume_short",
+        test::shortWaveFlume({{"system/controlDict", "endTime", "12"},
+                              {"system/controlDict", "writeInterval", "0.5"}}));
     std::ifstream in(dir + "/postProcessing/gauges/0/surfaceElevation.dat");
     const Table t = readTable(in, "surfaceElevation.dat");
     ASSERT_EQ(t.names[2], "G1");

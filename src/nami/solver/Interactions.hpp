@@ -115,15 +115,27 @@ inline void projectOnWallNormal(int a, const double* x, const double* z, const i
 
 // Acceleration of fluid particles (momentum equation + gravity, + wall contact); returns
 // max |a|. 'contacts' counts the fluid particles that felt the wall-contact term.
+// (releaseVx, releaseVz): the velocities that decide the contact's release, the current
+// ones unless given. A two-stage integrator passes its start-of-step velocities at the
+// second stage: judged on the predicted velocity, a push strong enough to turn the
+// particle within the half step released itself there, so the step that counts never
+// carried it (the predictor-corrector's wave flume at dx 0.04: bed particles at the
+// paddle's foot slipped under the bed's first layer and reached 1.9 m/s by 8 s, against
+// 0.3 m/s in the flow; with the symplectic integrator it stayed at 0.3; test:
+// HardCases.StandardSchemeAtThePaddleKeepsToTheWaves).
 template <class K, MomentumForm M>
 double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K& kernel,
                            const InteractionParams& prm, const ParticleFactors& f,
-                           std::vector<double>& ax, std::vector<double>& az, long& contacts) {
+                           std::vector<double>& ax, std::vector<double>& az, long& contacts,
+                           const std::vector<double>* releaseVx = nullptr,
+                           const std::vector<double>* releaseVz = nullptr) {
     const int n = int(pa.size());
     const int* __restrict start = nl.start().data();
     const std::int16_t* __restrict offset = nl.offsets().data();
     const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
     const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
+    const double* uRelease = releaseVx ? releaseVx->data() : vx;
+    const double* wRelease = releaseVz ? releaseVz->data() : vz;
     const double *__restrict p = pa.p.data(), *__restrict m = pa.m.data();
     const double *__restrict rho = pa.rho.data(), *__restrict invRho = f.invRho.data();
     const double* __restrict pOverRho2 = f.pOverRho2.data();
@@ -159,7 +171,7 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
                                  wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
                 cx += s * dx;
                 cz += s * dz;
-                wallVx += vx[b], wallVz += vz[b], ++inContact;
+                wallVx += uRelease[b], wallVz += wRelease[b], ++inContact;
             }
             if (viscous && type[b] == 0) {
                 const double vDotR = (vx[a] - vx[b]) * dx + (vz[a] - vz[b]) * dz;
@@ -174,7 +186,8 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
         if (cx != 0 || cz != 0) { // rare: a few particles a step
             ++touched;
             projectOnWallNormal(a, x, z, type, start, offset, kernel,
-                                vx[a] - wallVx / inContact, vz[a] - wallVz / inContact, cx, cz);
+                                uRelease[a] - wallVx / inContact,
+                                wRelease[a] - wallVz / inContact, cx, cz);
         }
         ax[a] = -sx + cx + prm.g.x;
         az[a] = -sz + cz + prm.g.z;

@@ -206,9 +206,12 @@ Simulation::Ledger Simulation::ledger() const {
     return l;
 }
 
-void Simulation::interact(bool forces, bool density) {
+void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
     refreshNeighbours();
     updateFluidPressure(pa_, prm_.eos);
+    using Velocities = const std::vector<double>*;
+    const std::pair<Velocities, Velocities> release =
+        releaseAtStepStart ? std::make_pair(&vx0_, &vz0_) : std::make_pair(nullptr, nullptr);
     std::visit(
         [&](const auto& k) {
             updateWallPressure(pa_, nl_, k, prm_, paddleAcceleration_);
@@ -218,9 +221,11 @@ void Simulation::interact(bool forces, bool density) {
                     settings_.scheme.momentum == MomentumForm::EnergyConserving
                         ? computeAcceleration<std::decay_t<decltype(k)>,
                                               MomentumForm::EnergyConserving>(
-                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_)
+                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_, release.first,
+                              release.second)
                         : computeAcceleration<std::decay_t<decltype(k)>, MomentumForm::Monaghan>(
-                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_);
+                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_, release.first,
+                              release.second);
             }
         },
         kernel_);
@@ -384,7 +389,7 @@ void Simulation::predictorCorrector(double dt) {
         pa_.rho[i] += h * D_[i];
     }
     movePaddle(time_ + h);
-    interact(true, true);
+    interact(true, true, true); // the wall contact released on v^n, as the first stage
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
         if (pa_.type[i] != 0) continue;

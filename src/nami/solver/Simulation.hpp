@@ -162,7 +162,7 @@ private:
     void movePaddle(double t);
     long verletCount_ = 0;
 
-    void interact(bool forces, bool density);
+    void interact(bool forces, bool density, bool releaseAtStepStart = false);
     void symplecticEuler(double dt);
     void predictorCorrector(double dt);
     void verlet(double dt);
