@@ -8,6 +8,7 @@
 #include "HardCaseChecks.hpp"
 
 #include "nami/measurement/WaveStatistics.hpp"
+#include "nami/physics/LinearWaves.hpp"
 
 #include <gtest/gtest.h>
 
@@ -236,12 +237,8 @@ TEST(HardCases, HighWaveOverAShallowMoundBreaksAndIsTransmitted) {
 // particles at the paddle's foot slipped under the bed's first layer and reached 1.9 m/s;
 // this run stopped itself at 6.54 s (a bed particle at the foot at 0.70 rho0).
 TEST(HardCases, StandardSchemeAtThePaddleKeepsToTheWaves) {
-    const double H = 0.1, T = 1.6, depth = 0.5, g = 9.81, omega = 2 * M_PI / T;
-    double k = omega * omega / g; // deep-water start; Newton on omega^2 = g k tanh(k h)
-    for (int i = 0; i < 50; ++i) {
-        const double t = std::tanh(k * depth);
-        k -= (g * k * t - omega * omega) / (g * t + g * k * depth * (1 - t * t));
-    }
+    const double H = 0.1, T = 1.6, depth = 0.5;
+    const double k = waveNumber(2 * M_PI / T, depth);
     const double crestSpeed = M_PI * H / T / std::tanh(k * depth);
     const std::string dir = test::runTutorial(
         "waveFlume", "hard_waveFlumeStandard",

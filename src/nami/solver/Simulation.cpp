@@ -209,9 +209,8 @@ Simulation::Ledger Simulation::ledger() const {
 void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
     refreshNeighbours();
     updateFluidPressure(pa_, prm_.eos);
-    using Velocities = const std::vector<double>*;
-    const std::pair<Velocities, Velocities> release =
-        releaseAtStepStart ? std::make_pair(&vx0_, &vz0_) : std::make_pair(nullptr, nullptr);
+    const std::vector<double>* releaseVx = releaseAtStepStart ? &vx0_ : nullptr;
+    const std::vector<double>* releaseVz = releaseAtStepStart ? &vz0_ : nullptr;
     std::visit(
         [&](const auto& k) {
             updateWallPressure(pa_, nl_, k, prm_, paddleAcceleration_);
@@ -221,11 +220,11 @@ void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
                     settings_.scheme.momentum == MomentumForm::EnergyConserving
                         ? computeAcceleration<std::decay_t<decltype(k)>,
                                               MomentumForm::EnergyConserving>(
-                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_, release.first,
-                              release.second)
+                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_, releaseVx,
+                              releaseVz)
                         : computeAcceleration<std::decay_t<decltype(k)>, MomentumForm::Monaghan>(
-                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_, release.first,
-                              release.second);
+                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_, releaseVx,
+                              releaseVz);
             }
         },
         kernel_);
