@@ -17,8 +17,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-SCHEMES = ["paper", "paperDiffusion", "paperViscous", "standard"]
+SCHEMES = ["paper", "paperDiffusion", "paperDeltaSPH", "paperViscous", "standard"]
 STYLE = {"paper": ("tab:blue", "o"), "paperDiffusion": ("tab:green", "s"),
+         "paperDeltaSPH": ("tab:olive", "v"),
          "paperViscous": ("tab:purple", "D"), "standard": ("tab:red", "^")}
 # Per case: (metric, label, how it is read as an error: abs or as is), in table order.
 CASES = {

@@ -26,7 +26,11 @@ std::string SchemeSettings::describe() const {
     std::ostringstream s;
     s << "scheme " << preset << ": kernel " << kernel << ", h " << h << " m, momentum "
       << momentumName() << ", integrator " << integratorName() << ", artificialViscosity alpha "
-      << alpha << " beta " << beta << ", densityDiffusion delta " << delta << ", wallContact ";
+      << alpha << " beta " << beta << ", densityDiffusion delta " << delta;
+    if (delta > 0)
+        s << " model "
+          << (diffusionModel == DiffusionModel::DeltaSPH ? "deltaSPH" : "molteniColagrossi");
+    s << ", wallContact ";
     if (contactRadius > 0)
         s << "radius " << contactRadius << " dx";
     else
@@ -77,10 +81,13 @@ SchemeSettings readSchemeSettings(const Dictionary& d, double dx) {
         d.fail("artificialViscosity", "expects a sub-dictionary { alpha ...; beta ...; }");
     }
     if (const Dictionary* dd = d.findDict("densityDiffusion")) {
-        dd->checkKeywords({"delta"});
+        dd->checkKeywords({"delta", "model"});
         s.delta = dd->getNonNegativeOrDefault("delta", 0.1);
+        if (dd->getChoiceOrDefault("model", {"molteniColagrossi", "deltaSPH"},
+                                   "molteniColagrossi") == "deltaSPH")
+            s.diffusionModel = DiffusionModel::DeltaSPH;
     } else if (d.found("densityDiffusion")) {
-        d.fail("densityDiffusion", "expects a sub-dictionary { delta ...; }");
+        d.fail("densityDiffusion", "expects a sub-dictionary { delta ...; model ...; }");
     }
     if (const Dictionary* wc = d.findDict("wallContact")) {
         wc->checkKeywords({"radius"});

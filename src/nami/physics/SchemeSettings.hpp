@@ -11,8 +11,11 @@
 //                 predictorCorrector Monaghan's midpoint predictor-corrector (2 force passes)
 //                 verlet             DualSPHysics-style Verlet, Euler step every 40
 //   artificialViscosity { alpha 0.01; beta 0; }   Monaghan (1992); fluid-fluid only
-//   densityDiffusion    { delta 0.1; }            Molteni-Colagrossi with Fourtakas' (2019)
-//                                                 hydrostatic correction; fluid-fluid only
+//   densityDiffusion    { delta 0.1; model molteniColagrossi; }   fluid-fluid only:
+//       model molteniColagrossi (default)  Molteni & Colagrossi (2009) with Fourtakas et al.'s
+//                                          (2019) hydrostatic correction
+//       model deltaSPH                     Antuono et al. (2010): the difference less its linear
+//                                          part from renormalised gradients (one more pass)
 //   wallContact   yes | no | { radius 0.7; }     short-range push of a fluid particle off a
 //                                                 wall particle closer than radius x dx
 //                                                 (PairTerms.hpp); default yes, radius 0.7
@@ -28,6 +31,7 @@ namespace nami {
 
 enum class MomentumForm { EnergyConserving, Monaghan };
 enum class IntegratorKind { SymplecticEuler, PredictorCorrector, Verlet };
+enum class DiffusionModel { MolteniColagrossi, DeltaSPH };
 
 struct SchemeSettings {
     std::string preset = "paper";
@@ -37,6 +41,7 @@ struct SchemeSettings {
     IntegratorKind integrator = IntegratorKind::SymplecticEuler;
     double alpha = 0, beta = 0; // artificial viscosity
     double delta = 0;           // density diffusion (0: off)
+    DiffusionModel diffusionModel = DiffusionModel::MolteniColagrossi;
     double contactRadius = 0.7; // wall contact radius / dx (0: off)
 
     std::string momentumName() const;

@@ -21,6 +21,7 @@ struct InteractionParams {
     Vec2 g{0, -9.81};
     double alpha = 0, beta = 0;
     double diffusion = 0; // delta h c0, 0 = off
+    bool deltaSPH = false; // the diffusion's form: Antuono's delta-SPH, else Molteni-Colagrossi
     double contactRadius = 0, contactStrength = 0; // wall contact r0 [m], c0^2/r0; 0 = off
 };
 
@@ -113,6 +114,36 @@ inline void projectOnWallNormal(int a, const double* x, const double* z, const i
     cz = push ? along * nz : 0.0;
 }
 
+// The renormalised density gradient of a fluid particle over its fluid neighbours
+// (Antuono et al. 2010, the delta-SPH's):
+//   <grad rho>_a = L_a sum_b (rho_b - rho_a) grad_a W_ab V_b,
+//   L_a = [sum_b (r_b - r_a) (x) grad_a W_ab V_b]^-1,
+// exact for any linear field whatever the neighbours' arrangement (a free surface, a wall,
+// where the fluid stencil is one-sided), so the diffusion built on it leaves the
+// hydrostatic field alone with no correction. Where the matrix is singular or nearly so
+// (a particle with fewer than a line of neighbours: splash), the gradient is taken as 0.
+// Summed in the momentum pass (computeAcceleration), which visits the same pairs.
+struct DensityGradientSums {
+    // B = -sum F V r_ab r_ab^T (symmetric, positive: F <= 0), s = sum (rho_b - rho_a) F V r_ab
+    double bxx = 0, bxz = 0, bzz = 0, sx = 0, sz = 0;
+    // One neighbour: r_ab = (dx, dz), FV = F V_b (0 for a wall particle), dRho = rho_b - rho_a.
+    void add(double dx, double dz, double FV, double dRho) {
+        bxx -= FV * dx * dx, bxz -= FV * dx * dz, bzz -= FV * dz * dz;
+        sx += dRho * FV * dx, sz += dRho * FV * dz;
+    }
+    void solve(double& gx, double& gz) const {
+        // A full support gives B = I; 0.01 of that is a particle with no neighbours across
+        // one direction.
+        const double det = bxx * bzz - bxz * bxz;
+        if (det < 0.01) {
+            gx = gz = 0;
+            return;
+        }
+        gx = (bzz * sx - bxz * sz) / det;
+        gz = (bxx * sz - bxz * sx) / det;
+    }
+};
+
 // Acceleration of fluid particles (momentum equation + gravity, + wall contact); returns
 // max |a|. 'contacts' counts the fluid particles that felt the wall-contact term.
 // (releaseVx, releaseVz): the velocities that decide the contact's release, the current
@@ -123,12 +154,17 @@ inline void projectOnWallNormal(int a, const double* x, const double* z, const i
 // paddle's foot slipped under the bed's first layer and reached 1.9 m/s by 8 s, against
 // 0.3 m/s in the flow; with the symplectic integrator it stayed at 0.3; test:
 // HardCases.StandardSchemeAtThePaddleKeepsToTheWaves).
-template <class K, MomentumForm M>
+// With (gradRhoX, gradRhoZ) given, the same loop also sums each fluid particle's
+// renormalised density gradient (DensityGradientSums above) for the delta-SPH diffusion of the
+// density pass that follows at the same positions and densities: no pass of its own.
+template <class K, MomentumForm M, bool Gradient = false>
 double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K& kernel,
                            const InteractionParams& prm, const ParticleFactors& f,
                            std::vector<double>& ax, std::vector<double>& az, long& contacts,
                            const std::vector<double>* releaseVx = nullptr,
-                           const std::vector<double>* releaseVz = nullptr) {
+                           const std::vector<double>* releaseVz = nullptr,
+                           std::vector<double>* gradRhoX = nullptr,
+                           std::vector<double>* gradRhoZ = nullptr) {
     const int n = int(pa.size());
     const int* __restrict start = nl.start().data();
     const std::int16_t* __restrict offset = nl.offsets().data();
@@ -141,6 +177,8 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
     const double* __restrict pOverRho2 = f.pOverRho2.data();
     const double* __restrict c = f.soundSpeed.data();
     const int* __restrict type = pa.type.data();
+    double* gx = Gradient ? gradRhoX->data() : nullptr;
+    double* gz = Gradient ? gradRhoZ->data() : nullptr;
     const double h = kernel.h;
     const bool viscous = prm.alpha > 0 || prm.beta > 0;
     const double r0 = prm.contactRadius, r02 = r0 * r0, strength = prm.contactStrength;
@@ -151,6 +189,7 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
     for (int a = 0; a < n; ++a) {
         if (type[a] != 0) {
             ax[a] = az[a] = 0;
+            if constexpr (Gradient) gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
             continue;
         }
         const double xa = x[a], za = z[a], pA = p[a], rhoA = rho[a];
@@ -159,6 +198,7 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
         double sx = 0, sz = 0, cx = 0, cz = 0;
         double wallVx = 0, wallVz = 0; // summed velocities of the wall particles in contact
         int inContact = 0;
+        DensityGradientSums grad;
         for (int k = start[a]; k < start[a + 1]; ++k) {
             const int b = a + offset[k];
             const double dx = xa - x[b], dz = za - z[b];
@@ -182,7 +222,10 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
             const double s = m[b] * P * F;
             sx += s * dx;
             sz += s * dz;
+            if constexpr (Gradient) // fluid neighbours only
+                grad.add(dx, dz, F * (type[b] == 0 ? m[b] * invRho[b] : 0.0), rho[b] - rhoA);
         }
+        if constexpr (Gradient) grad.solve(gx[a], gz[a]);
         if (cx != 0 || cz != 0) { // rare: a few particles a step
             ++touched;
             projectOnWallNormal(a, x, z, type, start, offset, kernel,
@@ -202,6 +245,7 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
 // gradient is -g rho / c^2).
 struct DensityRateFactors {
     std::vector<double> diffusionWeight, rhoOverC2;
+    std::vector<double> gradRhoX, gradRhoZ; // renormalised density gradient (delta-SPH only)
     void update(const Particles& pa, const TaitEos& eos) {
         const int n = int(pa.size());
         diffusionWeight.resize(pa.size()), rhoOverC2.resize(pa.size());
@@ -220,8 +264,10 @@ struct DensityRateFactors {
 // The hydrostatic density difference removed from the diffusion is the local one,
 //   rho^H_b - rho^H_a = g (z_a - z_b) (rho/c^2)_mean,
 // exact to first order at any depth and antisymmetric in a, b (mass is conserved).
-// Diffusion is a separate instantiation, so the pure scheme's loop carries none of it.
-template <class K, bool Diffusion>
+// Each diffusion term is a separate instantiation, so the pure scheme's loop carries none
+// of it.
+enum class DiffusionTerm { None, MolteniColagrossi, DeltaSPH };
+template <class K, DiffusionTerm Diffusion>
 void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& kernel,
                         const InteractionParams& prm, const DensityRateFactors& f,
                         std::vector<double>& D) {
@@ -233,6 +279,8 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
     const double *__restrict m = pa.m.data(), *__restrict rho = pa.rho.data();
     const double* __restrict weight = f.diffusionWeight.data();
     const double* __restrict rhoOverC2 = f.rhoOverC2.data();
+    const double* __restrict gx = f.gradRhoX.data();
+    const double* __restrict gz = f.gradRhoZ.data();
     const int* __restrict type = pa.type.data();
     const double h = kernel.h;
     const double halfG = -0.5 * prm.g.z;
@@ -246,7 +294,9 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
             continue;
         }
         const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], rhoA = rho[a];
-        const double rhoOverC2A = Diffusion ? rhoOverC2[a] : 0;
+        const double rhoOverC2A = Diffusion == DiffusionTerm::MolteniColagrossi ? rhoOverC2[a] : 0;
+        const double gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
+        const double gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
         double sum = 0;
         int fluidNeighbours = 0;
         for (int k = start[a]; k < start[a + 1]; ++k) {
@@ -256,7 +306,7 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
             const double F = kernel.gradFactor(std::sqrt(r2));
             fluidNeighbours += type[b] == 0 && r2 < radius2;
             double term = m[b] * ((vxa - vx[b]) * dx + (vza - vz[b]) * dz);
-            if constexpr (Diffusion) {
+            if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
                 // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
                 // et al. 2019), so a stratified column at rest is left alone:
                 //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b
@@ -264,6 +314,14 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
                 const double rhoHydroBA = halfG * dz * (rhoOverC2A + rhoOverC2[b]);
                 term -= twoCoefficient * (rho[b] - rhoA - rhoHydroBA) * r2 / (r2 + eps2) *
                         weight[b];
+            } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
+                // Antuono et al. (2010): the difference less its linear part, from both
+                // particles' renormalised gradients, so only what no linear field explains
+                // (particle-scale noise) is diffused:
+                //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
+                //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab.
+                const double psi = 2 * (rho[b] - rhoA) + (gxA + gx[b]) * dx + (gzA + gz[b]) * dz;
+                term -= prm.diffusion * psi * r2 / (r2 + eps2) * weight[b];
             }
             sum += term * F;
         }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 #include <sstream>
+#include <type_traits>
 
 namespace nami {
 
@@ -15,6 +16,7 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     prm_.alpha = settings.scheme.alpha;
     prm_.beta = settings.scheme.beta;
     prm_.diffusion = settings.scheme.delta * settings.scheme.h * settings.eos.c0;
+    prm_.deltaSPH = settings.scheme.diffusionModel == DiffusionModel::DeltaSPH;
     prm_.contactRadius = settings.scheme.contactRadius * settings.dx;
     prm_.contactStrength =
         prm_.contactRadius > 0 ? settings.eos.c0 * settings.eos.c0 / prm_.contactRadius : 0;
@@ -215,16 +217,28 @@ void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
         [&](const auto& k) {
             updateWallPressure(pa_, nl_, k, prm_, paddleAcceleration_);
             if (forces) {
+                using K = std::decay_t<decltype(k)>;
                 factors_.update(pa_, prm_.eos, prm_.alpha > 0 || prm_.beta > 0);
-                maxAcc_ =
-                    settings_.scheme.momentum == MomentumForm::EnergyConserving
-                        ? computeAcceleration<std::decay_t<decltype(k)>,
-                                              MomentumForm::EnergyConserving>(
-                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_, releaseVx,
-                              releaseVz)
-                        : computeAcceleration<std::decay_t<decltype(k)>, MomentumForm::Monaghan>(
-                              pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_, releaseVx,
-                              releaseVz);
+                // The delta-SPH diffusion's gradients come from this pass (same positions and
+                // densities as the density pass that follows).
+                const bool gradient = prm_.deltaSPH && prm_.diffusion > 0;
+                std::vector<double>*gx = nullptr, *gz = nullptr;
+                if (gradient) {
+                    densityFactors_.gradRhoX.resize(pa_.size());
+                    densityFactors_.gradRhoZ.resize(pa_.size());
+                    gx = &densityFactors_.gradRhoX, gz = &densityFactors_.gradRhoZ;
+                }
+                const bool ec = settings_.scheme.momentum == MomentumForm::EnergyConserving;
+                auto pass = [&](auto withGradient) {
+                    constexpr bool G = decltype(withGradient)::value;
+                    return ec ? computeAcceleration<K, MomentumForm::EnergyConserving, G>(
+                                    pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_,
+                                    releaseVx, releaseVz, gx, gz)
+                              : computeAcceleration<K, MomentumForm::Monaghan, G>(
+                                    pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_,
+                                    releaseVx, releaseVz, gx, gz);
+                };
+                maxAcc_ = gradient ? pass(std::true_type{}) : pass(std::false_type{});
             }
         },
         kernel_);
@@ -241,10 +255,15 @@ void Simulation::densityRate() {
     std::visit(
         [&](const auto& k) {
             using K = std::decay_t<decltype(k)>;
-            if (diffusion)
-                computeDensityRate<K, true>(pa_, nl_, k, prm_, densityFactors_, D_);
-            else
-                computeDensityRate<K, false>(pa_, nl_, k, prm_, densityFactors_, D_);
+            if (!diffusion) {
+                computeDensityRate<K, DiffusionTerm::None>(pa_, nl_, k, prm_, densityFactors_, D_);
+            } else if (prm_.deltaSPH) { // gradients from the momentum pass before it
+                computeDensityRate<K, DiffusionTerm::DeltaSPH>(pa_, nl_, k, prm_,
+                                                               densityFactors_, D_);
+            } else {
+                computeDensityRate<K, DiffusionTerm::MolteniColagrossi>(pa_, nl_, k, prm_,
+                                                                        densityFactors_, D_);
+            }
         },
         kernel_);
     densityFactors_.diffusionWeight.swap(factors_.invRho);
