@@ -15,7 +15,8 @@
 //       model molteniColagrossi (default)  Molteni & Colagrossi (2009) with Fourtakas et al.'s
 //                                          (2019) hydrostatic correction
 //       model deltaSPH                     Antuono et al. (2010): the difference less its linear
-//                                          part from renormalised gradients (one more pass)
+//                                          part, from renormalised gradients (summed in the
+//                                          momentum pass)
 //   wallContact   yes | no | { radius 0.7; }     short-range push of a fluid particle off a
 //                                                 wall particle closer than radius x dx
 //                                                 (PairTerms.hpp); default yes, radius 0.7
