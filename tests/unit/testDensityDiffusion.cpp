@@ -55,7 +55,6 @@ struct Pass {
     }
     // Density rate with the velocities at rest: the diffusion term alone.
     std::vector<double> rate(bool deltaSPH) {
-        prm.deltaSPH = deltaSPH;
         f.update(pa, prm.eos);
         std::vector<double> D(pa.size(), 0);
         if (deltaSPH) { // the gradients come from the momentum pass

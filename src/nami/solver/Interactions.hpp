@@ -21,7 +21,6 @@ struct InteractionParams {
     Vec2 g{0, -9.81};
     double alpha = 0, beta = 0;
     double diffusion = 0; // delta h c0, 0 = off
-    bool deltaSPH = false; // the diffusion's form: Antuono's delta-SPH, else Molteni-Colagrossi
     double contactRadius = 0, contactStrength = 0; // wall contact r0 [m], c0^2/r0; 0 = off
 };
 

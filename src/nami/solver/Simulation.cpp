@@ -16,7 +16,10 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     prm_.alpha = settings.scheme.alpha;
     prm_.beta = settings.scheme.beta;
     prm_.diffusion = settings.scheme.delta * settings.scheme.h * settings.eos.c0;
-    prm_.deltaSPH = settings.scheme.diffusionModel == DiffusionModel::DeltaSPH;
+    diffusion_ = settings.scheme.delta <= 0 ? DiffusionTerm::None
+                 : settings.scheme.diffusionModel == DiffusionModel::DeltaSPH
+                     ? DiffusionTerm::DeltaSPH
+                     : DiffusionTerm::MolteniColagrossi;
     prm_.contactRadius = settings.scheme.contactRadius * settings.dx;
     prm_.contactStrength =
         prm_.contactRadius > 0 ? settings.eos.c0 * settings.eos.c0 / prm_.contactRadius : 0;
@@ -221,7 +224,7 @@ void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
                 factors_.update(pa_, prm_.eos, prm_.alpha > 0 || prm_.beta > 0);
                 // The delta-SPH diffusion's gradients come from this pass (same positions and
                 // densities as the density pass that follows).
-                const bool gradient = prm_.deltaSPH && prm_.diffusion > 0;
+                const bool gradient = diffusion_ == DiffusionTerm::DeltaSPH;
                 std::vector<double>*gx = nullptr, *gz = nullptr;
                 if (gradient) {
                     densityFactors_.gradRhoX.resize(pa_.size());
@@ -246,7 +249,7 @@ void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
 }
 
 void Simulation::densityRate() {
-    const bool diffusion = prm_.diffusion > 0;
+    const bool diffusion = diffusion_ != DiffusionTerm::None;
     // The two passes' per-particle factors are never needed at once: this pass borrows
     // the momentum pass's storage (16 bytes per particle less), each refills it first.
     densityFactors_.diffusionWeight.swap(factors_.invRho);
@@ -255,14 +258,18 @@ void Simulation::densityRate() {
     std::visit(
         [&](const auto& k) {
             using K = std::decay_t<decltype(k)>;
-            if (!diffusion) {
+            switch (diffusion_) {
+            case DiffusionTerm::None:
                 computeDensityRate<K, DiffusionTerm::None>(pa_, nl_, k, prm_, densityFactors_, D_);
-            } else if (prm_.deltaSPH) { // gradients from the momentum pass before it
+                break;
+            case DiffusionTerm::DeltaSPH: // gradients from the momentum pass before it
                 computeDensityRate<K, DiffusionTerm::DeltaSPH>(pa_, nl_, k, prm_,
                                                                densityFactors_, D_);
-            } else {
+                break;
+            case DiffusionTerm::MolteniColagrossi:
                 computeDensityRate<K, DiffusionTerm::MolteniColagrossi>(pa_, nl_, k, prm_,
                                                                         densityFactors_, D_);
+                break;
             }
         },
         kernel_);

@@ -128,6 +128,7 @@ private:
     SimulationSettings settings_;
     Kernel kernel_;
     InteractionParams prm_;
+    DiffusionTerm diffusion_ = DiffusionTerm::None; // which density diffusion, if any
     Particles pa_;
     NeighbourList nl_;
     std::vector<double> ax_, az_, D_;
