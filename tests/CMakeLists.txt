@@ -50,6 +50,10 @@ add_test(NAME cli.writesLeaveResults
 add_test(NAME cli.brokenCases
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/brokenCases.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
 
+# A gauge the paddle's face comes within a kernel radius of is named in a warning (issue #9).
+add_test(NAME cli.gaugeNearPaddle
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/gaugeNearPaddle.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
+
 # Blow-up, escape through a wall and time-step collapse stop the run cleanly (issue #7).
 add_test(NAME cli.instabilityStops
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/instabilityStops.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})

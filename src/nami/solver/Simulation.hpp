@@ -55,6 +55,8 @@ public:
     bool hasPaddle() const { return paddle_ != nullptr; }
     double paddleDisplacement(double t) const;
     double paddleVelocity(double t) const;
+    // x of the paddle's front particles now (rest position + displacement).
+    double paddleFaceX() const { return faceRest_ + paddleDisplacement(time_); }
     double absorptionDisplacement(double t) const { return absorber_ ? absorber_->displacement(t) : 0; }
     // The drift that makes good the removed volume (VolumeCompensation); 0 without it.
     double compensationDisplacement(double t) const {
