@@ -50,14 +50,15 @@ private:
         for (std::size_t k = 0; k < gauges.size(); ++k) {
             if (warned_[k] || gauges[k].x - face >= radius_) continue;
             warned_[k] = true;
-            std::fprintf(stderr,
-                         "Warning: function object '%s': at t = %g s the paddle's face (x = %.4g "
-                         "m, displaced %+.4g m) is within the kernel radius %.4g m of gauge '%s' "
-                         "(x = %g m): while it is this near, the gauge samples the paddle, not the water "
-                         "level (keep gauges a depth or more in front of the paddle's final "
-                         "face; volume compensation drifts it forward as water overtops)\n",
-                         name().c_str(), time, face, displacement, radius_,
-                         gauges[k].name.c_str(), gauges[k].x);
+            std::fprintf(
+                stderr,
+                "Warning: function object '%s': at t = %g s the paddle's face (x = %.4g "
+                "m, displaced %+.4g m) is within the kernel radius %.4g m of gauge '%s' "
+                "(x = %g m): while it is this near, the gauge samples the paddle, not the water "
+                "level (keep gauges a depth or more in front of the paddle's final "
+                "face; volume compensation drifts it forward as water overtops)\n",
+                name().c_str(), time, face, displacement, radius_, gauges[k].name.c_str(),
+                gauges[k].x);
         }
     }
 };
