@@ -1,6 +1,7 @@
 // ActiveAbsorption on synthetic states: the correction velocity follows -G (eta - target)
 // with the piston's gain, its restart state reads back exactly, and a bias of the level
-// does not make the paddle creep.
+// does not make the paddle creep; in a closed loop with linear waves its own reflection per
+// frequency is the linear theory of absorberReflection.
 #include "nami/boundaries/ActiveAbsorption.hpp"
 #include "nami/dictionary/DictionaryReader.hpp"
 #include "nami/physics/LinearWaves.hpp"
@@ -90,4 +91,58 @@ TEST(ActiveAbsorption, AHeldBiasDoesNotMakeThePaddleCreep) {
     const double peak = G * b * 10 / std::exp(1.0);
     EXPECT_NEAR(worst, peak, 0.25 * peak);
     EXPECT_LT(std::abs(a.displacement(60.0)), 0.1 * peak);
+}
+
+namespace {
+// The absorber in a closed loop with linear waves at one frequency, the real update() in
+// it: a wave a cos(omega t) comes in (ramped over 2 periods); the face sends out what
+// comes in plus what the correction velocity U generates, eta+ = eta- + U m1(kh)/omega;
+// the gauge d in front of the face sees eta+ d/c(omega) later and eta- d/c(omega) earlier
+// (a block of water whose surface stands at the sum, shifted as a whole). Returns the
+// reflected amplitude over the incoming one over the last 4 periods of 'periods'.
+double loopReflection(const ActiveAbsorptionSettings& s, double omega, int periods) {
+    const double dx = 0.02, a = 0.02, T = 2 * M_PI / omega, dt = T / 400;
+    const double k = waveNumber(omega, s.depth), c = omega / k, transfer = pistonTransfer(k * s.depth) / omega;
+    Particles block; // 0.3 m wide, its top row dx/2 below the still level 0.5 m
+    for (double x = 0.5 * dx; x < 0.3; x += dx)
+        for (double z = 0.5 * dx; z < 0.5; z += dx) block.add(x, z, 1000 * dx * dx, 1000, ParticleType::Fluid);
+    const std::vector<double> z0 = block.z;
+    ActiveAbsorption absorber(s, makeKernel("wendlandC2", 2 * dx), 1000, dx);
+    StillTarget target;
+    auto incoming = [&](double t) { return t <= 0 ? 0.0 : a * std::min(1.0, t / (2 * T)) * std::cos(omega * t); };
+    std::vector<double> out; // eta+ at the face, every dt
+    const int n = periods * 400, lag = int(std::lround(s.gaugeOffset / c / dt));
+    double sc = 0, ss = 0;
+    for (int i = 0; i <= n; ++i) {
+        const double t = i * dt;
+        out.push_back(incoming(t) + absorber.velocity() * transfer);
+        const double eta = (i >= lag ? out[std::size_t(i - lag)] : 0.0) + incoming(t + s.gaugeOffset / c);
+        for (std::size_t j = 0; j < block.size(); ++j) block.z[j] = z0[j] + eta;
+        absorber.update(block, t, 0.0, target);
+        if (i > n - 4 * 400) sc += out.back() * std::cos(omega * t), ss += out.back() * std::sin(omega * t);
+    }
+    return 2 * std::hypot(sc, ss) / (4 * 400) / a;
+}
+} // namespace
+
+TEST(ActiveAbsorption, OwnReflectionInALinearLoopIsTheLinearTheorys) {
+    // The tutorials' settings (gauge a kernel radius + dx/2 in front, the filter half the
+    // gauge-to-face time, tuned to T = 1.6 s in 0.5 m: kh 1.02), the running mean made slow
+    // (its 1/(omega driftTime) phase is not in the theory).
+    ActiveAbsorptionSettings s = settings(1.6);
+    s.gaugeOffset = 0.09, s.driftTime = 1e4;
+    double G, c;
+    absorptionGain(s, G, c);
+    s.filterTime = 0.5 * s.gaugeOffset / c;
+    const double w = 2 * M_PI / 1.6;
+    // Nearly nothing at the tuning frequency (the low-pass is only nearly a delay there).
+    EXPECT_LT(absorberReflection(s, w), 0.005);
+    for (double f : {0.5, 1.0, 1.5, 2.0}) {
+        const double theory = absorberReflection(s, f * w), loop = loopReflection(s, f * w, 16);
+        std::printf("f / f_tuned %.1f: reflection %.4f in the loop, %.4f by linear theory\n", f, loop, theory);
+        EXPECT_NEAR(loop, theory, 0.01 + 0.1 * theory) << "f / f_tuned " << f;
+    }
+    // Away from the tuning it grows: the second harmonic's (slower) waves come back.
+    EXPECT_GT(absorberReflection(s, 2 * w), 0.05);
+    EXPECT_LT(absorberReflection(s, 1.5 * w), absorberReflection(s, 2 * w));
 }

@@ -4,6 +4,8 @@
 #include "nami/solver/RestartState.hpp"
 
 #include <cmath>
+#include <complex>
+#include <iomanip>
 #include <sstream>
 
 namespace nami {
@@ -16,6 +18,18 @@ void absorptionGain(const ActiveAbsorptionSettings& s, double& gain, double& spe
     const double omega = 2 * M_PI / s.period, k = waveNumber(omega, s.depth, s.g);
     gain = omega / pistonTransfer(k * s.depth);
     speed = omega / k;
+}
+
+double absorberReflection(const ActiveAbsorptionSettings& s, double omega) {
+    double gain, speed;
+    absorptionGain(s, gain, speed);
+    const double travel = s.gaugeOffset / speed, delay = std::max(0.0, travel - s.filterTime);
+    const double k = waveNumber(omega, s.depth, s.g), kd = k * s.gaugeOffset;
+    const double r = gain * pistonTransfer(k * s.depth) / omega;
+    // e^{-i omega t} convention: a delay tau is e^{i omega tau}, the low-pass 1/(1 - i omega tf).
+    const std::complex<double> i(0, 1);
+    const std::complex<double> F = r * std::exp(i * (omega * delay)) / (1.0 - i * (omega * s.filterTime));
+    return std::abs(1.0 - F * std::exp(-i * kd)) / std::abs(1.0 + F * std::exp(i * kd));
 }
 
 bool readActiveAbsorption(const Dictionary& wm, double defaultOffset, double defaultPeriod,
@@ -103,6 +117,13 @@ std::string ActiveAbsorption::describe() const {
                         : std::string("shallow water, sqrt(g/h)"))
       << "), gauge " << s_.gaugeOffset << " m in front of the paddle (filter "
       << s_.filterTime << " s + delay " << delay_ << " s), drift time " << s_.driftTime << " s";
+    if (s_.period > 0) {
+        const double w = 2 * M_PI / s_.period;
+        s << "; it reflects, by linear theory, " << std::setprecision(2);
+        for (double n : {0.5, 1.0, 1.5, 2.0, 3.0})
+            s << (n > 0.5 ? " / " : "") << 100 * absorberReflection(s_, n * w);
+        s << " % at 0.5 / 1 / 1.5 / 2 / 3 times the tuning frequency";
+    }
     return s.str();
 }
 

@@ -54,6 +54,19 @@ bool readActiveAbsorption(const Dictionary& wavemaker, double defaultOffset, dou
 // Gain G [1/s] and phase speed c [m/s] of the correction for the settings' period and depth.
 void absorptionGain(const ActiveAbsorptionSettings& settings, double& gain, double& speed);
 
+// The absorber's own reflection coefficient for a wave of angular frequency omega coming
+// in, by linear theory: the gauge d = gaugeOffset in front of the face sees the incoming
+// wave d/c(omega) before the face and the outgoing one d/c(omega) after it; the correction
+// -G F eta_gauge (F the filter and the delay update() applies, both tuned to the period's
+// c) makes, through the piston, the outgoing wave G eta m1(kh)/omega. With r = G m1(kh) /
+// omega, R = |1 - r F e^{-ikd}| / |1 + r F e^{ikd}|: nearly 0 at the tuning frequency,
+// where the gain is exact and the delay nearly so (0.2 % with the tutorials' settings: the
+// low-pass is not quite a delay), growing away from it (the gain off by r, the delay by
+// d/c(omega) - d/c): 4.5 / 4.5 / 12 / 64 % at 0.5 / 1.5 / 2 / 3 times it in the tutorials'
+// seawall flume. Left out: the evanescent modes at the paddle, and the running mean, a
+// phase of 1/(omega driftTime).
+double absorberReflection(const ActiveAbsorptionSettings& settings, double omega);
+
 class ActiveAbsorption {
 public:
     ActiveAbsorption(ActiveAbsorptionSettings settings, Kernel kernel, double rho0, double dx);
