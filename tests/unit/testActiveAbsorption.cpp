@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace nami;
 
@@ -59,7 +60,8 @@ TEST(ActiveAbsorption, CorrectionFollowsTheMeasuredExcessAndRestartsExactly) {
     absorptionGain(settings(1.6), G, c);
     StillTarget target;
     const double dt = 1e-3;
-    for (int i = 1; i <= 200; ++i) a.update(pa, i * dt, 0.0, target);
+    for (int i = 1; i <= 200; ++i)
+        a.update(pa, i * dt, 0.0, target);
     // A level held 0.04 m above the target: the paddle retreats at about G * 0.04 m/s
     // (less the slow running mean, 2 % after 0.2 s of 10 s, and the drift term).
     EXPECT_NEAR(a.velocity(), -G * 0.04, 0.05 * G * 0.04);
@@ -69,7 +71,8 @@ TEST(ActiveAbsorption, CorrectionFollowsTheMeasuredExcessAndRestartsExactly) {
     ActiveAbsorption b(settings(1.6), makeKernel("wendlandC2", 2 * dx), 1000, dx);
     b.restoreState(*d);
     EXPECT_EQ(b.stateEntries(), a.stateEntries());
-    for (int i = 201; i <= 250; ++i) a.update(pa, i * dt, 0.0, target), b.update(pa, i * dt, 0.0, target);
+    for (int i = 201; i <= 250; ++i)
+        a.update(pa, i * dt, 0.0, target), b.update(pa, i * dt, 0.0, target);
     EXPECT_EQ(b.stateEntries(), a.stateEntries());
 }
 
@@ -102,24 +105,31 @@ namespace {
 // reflected amplitude over the incoming one over the last 4 periods of 'periods'.
 double loopReflection(const ActiveAbsorptionSettings& s, double omega, int periods) {
     const double dx = 0.02, a = 0.02, T = 2 * M_PI / omega, dt = T / 400;
-    const double k = waveNumber(omega, s.depth), c = omega / k, transfer = pistonTransfer(k * s.depth) / omega;
+    const double k = waveNumber(omega, s.depth), c = omega / k,
+                 transfer = pistonTransfer(k * s.depth) / omega;
     Particles block; // 0.3 m wide, its top row dx/2 below the still level 0.5 m
     for (double x = 0.5 * dx; x < 0.3; x += dx)
-        for (double z = 0.5 * dx; z < 0.5; z += dx) block.add(x, z, 1000 * dx * dx, 1000, ParticleType::Fluid);
+        for (double z = 0.5 * dx; z < 0.5; z += dx)
+            block.add(x, z, 1000 * dx * dx, 1000, ParticleType::Fluid);
     const std::vector<double> z0 = block.z;
     ActiveAbsorption absorber(s, makeKernel("wendlandC2", 2 * dx), 1000, dx);
     StillTarget target;
-    auto incoming = [&](double t) { return t <= 0 ? 0.0 : a * std::min(1.0, t / (2 * T)) * std::cos(omega * t); };
+    auto incoming = [&](double t) {
+        return t <= 0 ? 0.0 : a * std::min(1.0, t / (2 * T)) * std::cos(omega * t);
+    };
     std::vector<double> out; // eta+ at the face, every dt
     const int n = periods * 400, lag = int(std::lround(s.gaugeOffset / c / dt));
     double sc = 0, ss = 0;
     for (int i = 0; i <= n; ++i) {
         const double t = i * dt;
         out.push_back(incoming(t) + absorber.velocity() * transfer);
-        const double eta = (i >= lag ? out[std::size_t(i - lag)] : 0.0) + incoming(t + s.gaugeOffset / c);
-        for (std::size_t j = 0; j < block.size(); ++j) block.z[j] = z0[j] + eta;
+        const double eta =
+            (i >= lag ? out[std::size_t(i - lag)] : 0.0) + incoming(t + s.gaugeOffset / c);
+        for (std::size_t j = 0; j < block.size(); ++j)
+            block.z[j] = z0[j] + eta;
         absorber.update(block, t, 0.0, target);
-        if (i > n - 4 * 400) sc += out.back() * std::cos(omega * t), ss += out.back() * std::sin(omega * t);
+        if (i > n - 4 * 400)
+            sc += out.back() * std::cos(omega * t), ss += out.back() * std::sin(omega * t);
     }
     return 2 * std::hypot(sc, ss) / (4 * 400) / a;
 }
@@ -139,7 +149,8 @@ TEST(ActiveAbsorption, OwnReflectionInALinearLoopIsTheLinearTheorys) {
     EXPECT_LT(absorberReflection(s, w), 0.005);
     for (double f : {0.5, 1.0, 1.5, 2.0}) {
         const double theory = absorberReflection(s, f * w), loop = loopReflection(s, f * w, 16);
-        std::printf("f / f_tuned %.1f: reflection %.4f in the loop, %.4f by linear theory\n", f, loop, theory);
+        std::printf("f / f_tuned %.1f: reflection %.4f in the loop, %.4f by linear theory\n", f,
+                    loop, theory);
         EXPECT_NEAR(loop, theory, 0.01 + 0.1 * theory) << "f / f_tuned " << f;
     }
     // Away from the tuning it grows: the second harmonic's (slower) waves come back.

@@ -28,7 +28,8 @@ double absorberReflection(const ActiveAbsorptionSettings& s, double omega) {
     const double r = gain * pistonTransfer(k * s.depth) / omega;
     // e^{-i omega t} convention: a delay tau is e^{i omega tau}, the low-pass 1/(1 - i omega tf).
     const std::complex<double> i(0, 1);
-    const std::complex<double> F = r * std::exp(i * (omega * delay)) / (1.0 - i * (omega * s.filterTime));
+    const std::complex<double> F =
+        r * std::exp(i * (omega * delay)) / (1.0 - i * (omega * s.filterTime));
     return std::abs(1.0 - F * std::exp(-i * kd)) / std::abs(1.0 + F * std::exp(i * kd));
 }
 
