@@ -20,10 +20,17 @@ void absorptionGain(const ActiveAbsorptionSettings& s, double& gain, double& spe
     speed = omega / k;
 }
 
+namespace {
+// The gauge-to-face travel time gaugeOffset / c less what the low-pass filter's lag takes up.
+double gaugeDelay(const ActiveAbsorptionSettings& s, double speed) {
+    return std::max(0.0, s.gaugeOffset / speed - s.filterTime);
+}
+} // namespace
+
 double absorberReflection(const ActiveAbsorptionSettings& s, double omega) {
     double gain, speed;
     absorptionGain(s, gain, speed);
-    const double travel = s.gaugeOffset / speed, delay = std::max(0.0, travel - s.filterTime);
+    const double delay = gaugeDelay(s, speed);
     const double k = waveNumber(omega, s.depth, s.g), kd = k * s.gaugeOffset;
     const double r = gain * pistonTransfer(k * s.depth) / omega;
     // e^{-i omega t} convention: a delay tau is e^{i omega tau}, the low-pass 1/(1 - i omega tf).
@@ -78,7 +85,7 @@ ActiveAbsorption::ActiveAbsorption(ActiveAbsorptionSettings settings, Kernel ker
                                    double dx)
     : s_(settings), gauge_(absorberGauge(settings, dx), kernel, rho0) {
     absorptionGain(s_, gain_, speed_);
-    delay_ = std::max(0.0, s_.gaugeOffset / speed_ - s_.filterTime);
+    delay_ = gaugeDelay(s_, speed_);
 }
 
 double ActiveAbsorption::delayedMeasurement(double t) const {
