@@ -96,6 +96,41 @@ TEST(ActiveAbsorption, AHeldBiasDoesNotMakeThePaddleCreep) {
     EXPECT_LT(std::abs(a.displacement(60.0)), 0.1 * peak);
 }
 
+TEST(ActiveAbsorption, OverAWindowABiasMovesThePaddleOnlyForOnePeriod) {
+    // Regular waves: the mean taken out over the last period. A level that rises by b = 2
+    // cm (held after) moves the paddle while the window's mean catches up with it, one
+    // period: X = -G b T / 2 (less the drift term's share), not the running mean's
+    // G b driftTime / e (5.8 times more here); then the drift term takes it back.
+    const double dx = 0.02, b = 0.02, T = 1.6;
+    ActiveAbsorptionSettings s = settings(T);
+    s.meanWindow = T;
+    const Particles still = water(dx, 0), raised = water(dx, b);
+    ActiveAbsorption a(s, makeKernel("wendlandC2", 2 * dx), 1000, dx);
+    double G, c;
+    absorptionGain(s, G, c);
+    StillTarget target;
+    double worst = 0;
+    for (int i = 1; i <= 6000; ++i) {
+        const double t = i * 0.01;
+        a.update(t < 5 ? still : raised, t, 0.0, target);
+        if (t < 5) {
+            ASSERT_LT(std::abs(a.displacement(t)), 1e-3) << "before the rise, t " << t;
+        }
+        worst = std::max(worst, std::abs(a.displacement(t)));
+    }
+    const double peak = G * b * T / 2;
+    EXPECT_GT(worst, 0.85 * peak);
+    EXPECT_LT(worst, 1.02 * peak);
+    EXPECT_LT(std::abs(a.displacement(60.0)), 0.05 * peak);
+    // Restart: the window's state reads back and continues bit for bit.
+    auto d = parseDictionary(a.stateEntries(), "state");
+    ActiveAbsorption r(s, makeKernel("wendlandC2", 2 * dx), 1000, dx);
+    r.restoreState(*d);
+    for (int i = 6001; i <= 6100; ++i)
+        a.update(raised, i * 0.01, 0.0, target), r.update(raised, i * 0.01, 0.0, target);
+    EXPECT_EQ(r.stateEntries(), a.stateEntries());
+}
+
 namespace {
 // The absorber in a closed loop with linear waves at one frequency, the real update() in
 // it: a wave a cos(omega t) comes in (ramped over 2 periods); the face sends out what
@@ -156,4 +191,32 @@ TEST(ActiveAbsorption, OwnReflectionInALinearLoopIsTheLinearTheorys) {
     // Away from the tuning it grows: the second harmonic's (slower) waves come back.
     EXPECT_GT(absorberReflection(s, 2 * w), 0.05);
     EXPECT_LT(absorberReflection(s, 1.5 * w), absorberReflection(s, 2 * w));
+}
+
+TEST(ActiveAbsorption, OverAWindowItsReflectionIsStillTheLinearTheorys) {
+    // The tutorials' regular-wave settings as read: the mean over one period taken out and
+    // the drift term at 8 periods, both in the theory. At the waves' frequency and its
+    // harmonics the window takes nothing, so it reflects less there than the running mean
+    // over the drift time (whose phase adds to the drift term's); between them (1.5 f) it
+    // takes something, and the theory says how much.
+    ActiveAbsorptionSettings s = settings(1.6);
+    s.gaugeOffset = 0.09, s.driftTime = 12.8, s.meanWindow = 1.6;
+    double G, c;
+    absorptionGain(s, G, c);
+    s.filterTime = 0.5 * s.gaugeOffset / c;
+    ActiveAbsorptionSettings running = s;
+    running.meanWindow = 0;
+    const double w = 2 * M_PI / 1.6;
+    for (double f : {1.0, 2.0}) {
+        std::printf("f / f_tuned %.1f: window %.4f, running mean %.4f by linear theory\n", f,
+                    absorberReflection(s, f * w), absorberReflection(running, f * w));
+        EXPECT_LT(absorberReflection(s, f * w), absorberReflection(running, f * w));
+    }
+    for (double f : {1.0, 1.5, 2.0}) {
+        const double theory = absorberReflection(s, f * w), loop = loopReflection(s, f * w, 16);
+        std::printf(
+            "window, f / f_tuned %.1f: reflection %.4f in the loop, %.4f by linear theory\n", f,
+            loop, theory);
+        EXPECT_NEAR(loop, theory, 0.01 + 0.1 * theory) << "f / f_tuned " << f;
+    }
 }

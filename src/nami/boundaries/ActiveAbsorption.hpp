@@ -15,17 +15,26 @@
 // The level is measured by a surface gauge that moves with the paddle, gaugeOffset in front
 // of its face (outside the wall's kernel support, where the sampled fraction is sound).
 // A wave travelling toward the paddle passes that gauge gaugeOffset/c earlier than the face
-// (c the phase speed at the tuning period, sqrt(g h) untuned): the record is delayed by that time, partly by a first-order low-pass
-// filter (time constant filterTime, whose lag at low frequency equals it) that keeps
-// particle-scale jitter of the sampled level out of the paddle's acceleration, the rest
-// by a short history buffer.
-// The slowly varying part of the difference (its running mean over driftTime) is not
-// absorbed: a bias of the sampled level, or wave set-down, would otherwise make the
-// paddle creep (a mean offset b moves it by sqrt(g/h) driftTime b).
+// (c the phase speed at the tuning period, sqrt(g h) untuned): the record is delayed by that time,
+// partly by a first-order low-pass filter (time constant filterTime, whose lag at low frequency
+// equals it) that keeps particle-scale jitter of the sampled level out of the paddle's
+// acceleration, the rest by a short history buffer. The slowly varying part of the difference is
+// not absorbed: a bias of the sampled level, or the mean level of the waves (set-down; in the
+// partly standing wave in front of a seawall a second-order mean that varies by millimetres along
+// the flume) is no wave to absorb, and a paddle that answered it would change the closed flume's
+// volume, hence its level. For regular waves that part is the difference's mean over the last wave
+// period (meanWindow; WindowMean): exactly nothing at the waves' frequency and its harmonics, so
+// they are absorbed with no phase error from it, and a held offset b moves the paddle by only
+// G b T / 2 for one period. Otherwise (a record) it is a running mean over driftTime, whose
+// phase at the waves' frequency is 1/(omega driftTime) (2 % at 8 periods) and under which a
+// held offset moves the paddle by up to G b driftTime / e, returning over a few driftTimes;
+// in a short closed flume the paddle's own effect on the level slows that return to
+// minutes (measured: the flare seawall's paddle 6 cm back for 40 s).
 //   wavemaker { ...; activeAbsorption yes; }
-//   wavemaker { ...; activeAbsorption { gaugeOffset 0.1; driftTime 12.8; filterTime 0.03; period 1.6; } }
-// Its phase effect at the waves' frequency is 1/(omega driftTime): 2 % at 8 periods.
+//   wavemaker { ...; activeAbsorption { gaugeOffset 0.1; driftTime 12.8; filterTime 0.03;
+//   period 1.6; meanWindow 1.6; } }
 #include "nami/boundaries/PaddleMotion.hpp"
+#include "nami/boundaries/WindowMean.hpp"
 #include "nami/dictionary/Dictionary.hpp"
 #include "nami/measurement/SurfaceGauges.hpp"
 
@@ -42,14 +51,17 @@ struct ActiveAbsorptionSettings {
     double driftTime = 10;      // [s]; default 8 wave periods (at least 5 s)
     double filterTime = 0;      // [s]; <= the gauge-to-face travel time, default half of it
     double period = 0;          // tuning period [s]; 0: shallow water
+    double meanWindow = 0;      // [s]; window of the mean taken out; 0: running mean over driftTime
     double g = 9.81;
 };
 
-// From 'activeAbsorption yes|no' or '{ gaugeOffset; driftTime; filterTime; period; }' in
-// 'wavemaker'; 'defaultOffset' and 'defaultPeriod' (the motion's) are used when not given.
-// False when it is off or absent. settings.depth and g must be set before.
+// From 'activeAbsorption yes|no' or '{ gaugeOffset; driftTime; filterTime; period;
+// meanWindow; }' in 'wavemaker'; 'defaultOffset' and 'defaultPeriod' (the motion's) are
+// used when not given; meanWindow defaults to the period when the motion is 'periodic'
+// (regular waves), else to 0. False when it is off or absent. settings.depth and g must be
+// set before.
 bool readActiveAbsorption(const Dictionary& wavemaker, double defaultOffset, double defaultPeriod,
-                          ActiveAbsorptionSettings& settings);
+                          bool periodic, ActiveAbsorptionSettings& settings);
 
 // Gain G [1/s] and phase speed c [m/s] of the correction for the settings' period and depth.
 void absorptionGain(const ActiveAbsorptionSettings& settings, double& gain, double& speed);
@@ -63,8 +75,8 @@ void absorptionGain(const ActiveAbsorptionSettings& settings, double& gain, doub
 // where the gain is exact and the delay nearly so (0.2 % with the tutorials' settings: the
 // low-pass is not quite a delay), growing away from it (the gain off by r, the delay by
 // d/c(omega) - d/c): 4.5 / 4.5 / 12 / 64 % at 0.5 / 1.5 / 2 / 3 times it in the tutorials'
-// seawall flume. Left out: the evanescent modes at the paddle, and the running mean, a
-// phase of 1/(omega driftTime).
+// seawall flume. The mean taken out (over meanWindow, or the running mean) and the drift
+// term are in it; left out: the evanescent modes at the paddle.
 double absorberReflection(const ActiveAbsorptionSettings& settings, double omega);
 
 class ActiveAbsorption {
@@ -91,7 +103,8 @@ private:
     SurfaceGauges gauge_;
     double gain_ = 0, speed_ = 0, delay_ = 0; // G [1/s], c [m/s]; gaugeOffset / c - filterTime [s]
     double time_ = 0, xc_ = 0, uc_ = 0, ac_ = 0;
-    double filtered_ = 0, meanDifference_ = 0; // low-passed level; running mean of the difference
+    double filtered_ = 0, meanDifference_ = 0; // low-passed level; mean of the difference
+    WindowMean windowMean_;                    // when meanWindow > 0
     bool started_ = false;
     std::deque<std::pair<double, double>> history_; // (t, filtered eta), the last 'delay_'
     double delayedMeasurement(double t) const;

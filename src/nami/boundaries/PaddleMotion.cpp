@@ -92,6 +92,7 @@ public:
         return r * 0.5 * H_ * std::cos(th) + r * r * a2_ * std::cos(2 * th);
     }
     double period() const override { return T_; }
+    bool periodic() const override { return true; }
     std::string describe() const override {
         std::ostringstream s;
         s << "regular piston waves: H " << H_ << " m, T " << T_ << " s, depth " << depth_

@@ -44,6 +44,8 @@ public:
     virtual double targetElevation(double t) const = 0;
     // The period of the waves it makes (regular) or of its spectral peak (time series).
     virtual double period() const = 0;
+    // True when the motion repeats with that period (regular waves).
+    virtual bool periodic() const { return false; }
     double velocity(double t) const;
     double acceleration(double t) const;
     // Smallest and largest X over [t0, t1] (sampled every 1e-3 s), for checks.

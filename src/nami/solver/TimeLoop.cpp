@@ -145,7 +145,8 @@ std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, dou
         if (state && !absorberState && !state->findDict("volumeCompensation") &&
             !state->entries().empty())
             absorberState = state;
-        if (readActiveAbsorption(*wm, kernelRadius(sim.kernel()) + 0.5 * dx, motion->period(), as)) {
+        if (readActiveAbsorption(*wm, kernelRadius(sim.kernel()) + 0.5 * dx, motion->period(),
+                                 motion->periodic(), as)) {
             absorber = std::make_unique<ActiveAbsorption>(as, sim.kernel(), rho0, dx);
             if (absorberState) absorber->restoreState(*absorberState);
             text += "Absorption: " + absorber->describe() + "\n";
