@@ -37,6 +37,19 @@ ActiveAbsorptionSettings settings(double period) {
     s.driftTime = 10, s.filterTime = 0;
     return s;
 }
+
+// Restart: a's state read into a fresh absorber, then both updated over steps from..to of
+// 0.01 s with 'water': their states agree bit for bit.
+void expectRestartIsExact(ActiveAbsorption& a, const ActiveAbsorptionSettings& s, double dx,
+                          const Particles& water, int from, int to) {
+    auto d = parseDictionary(a.stateEntries(), "state");
+    ActiveAbsorption r(s, makeKernel("wendlandC2", 2 * dx), 1000, dx);
+    r.restoreState(*d);
+    StillTarget target;
+    for (int i = from; i <= to; ++i)
+        a.update(water, i * 0.01, 0.0, target), r.update(water, i * 0.01, 0.0, target);
+    EXPECT_EQ(r.stateEntries(), a.stateEntries());
+}
 } // namespace
 
 TEST(ActiveAbsorption, GainIsThePistonTransferFunctionsAndShallowWaterInTheLimit) {
@@ -123,12 +136,7 @@ TEST(ActiveAbsorption, OverAWindowABiasMovesThePaddleOnlyForOnePeriod) {
     EXPECT_LT(worst, 1.02 * peak);
     EXPECT_LT(std::abs(a.displacement(60.0)), 0.05 * peak);
     // Restart: the window's state reads back and continues bit for bit.
-    auto d = parseDictionary(a.stateEntries(), "state");
-    ActiveAbsorption r(s, makeKernel("wendlandC2", 2 * dx), 1000, dx);
-    r.restoreState(*d);
-    for (int i = 6001; i <= 6100; ++i)
-        a.update(raised, i * 0.01, 0.0, target), r.update(raised, i * 0.01, 0.0, target);
-    EXPECT_EQ(r.stateEntries(), a.stateEntries());
+    expectRestartIsExact(a, s, dx, raised, 6001, 6100);
 }
 
 namespace {
@@ -136,10 +144,12 @@ namespace {
 // it: a wave a cos(omega t) comes in (ramped over 2 periods); the face sends out what
 // comes in plus what the correction velocity U generates, eta+ = eta- + U m1(kh)/omega;
 // the gauge d in front of the face sees eta+ d/c(omega) later and eta- d/c(omega) earlier
-// (a block of water whose surface stands at the sum, shifted as a whole). Returns the
-// reflected amplitude over the incoming one over the last 4 periods of 'periods'.
-double loopReflection(const ActiveAbsorptionSettings& s, double omega, int periods) {
-    const double dx = 0.02, a = 0.02, T = 2 * M_PI / omega, dt = T / 400;
+// (a block of water whose surface stands at the sum, shifted as a whole; the delay rounded
+// to whole steps of T / steps). Returns the reflected amplitude over the incoming one over
+// the last 4 periods of 'periods'.
+double loopReflection(const ActiveAbsorptionSettings& s, double omega, int periods,
+                      int steps = 400) {
+    const double dx = 0.02, a = 0.02, T = 2 * M_PI / omega, dt = T / steps;
     const double k = waveNumber(omega, s.depth), c = omega / k,
                  transfer = pistonTransfer(k * s.depth) / omega;
     Particles block; // 0.3 m wide, its top row dx/2 below the still level 0.5 m
@@ -153,7 +163,7 @@ double loopReflection(const ActiveAbsorptionSettings& s, double omega, int perio
         return t <= 0 ? 0.0 : a * std::min(1.0, t / (2 * T)) * std::cos(omega * t);
     };
     std::vector<double> out; // eta+ at the face, every dt
-    const int n = periods * 400, lag = int(std::lround(s.gaugeOffset / c / dt));
+    const int n = periods * steps, lag = int(std::lround(s.gaugeOffset / c / dt));
     double sc = 0, ss = 0;
     for (int i = 0; i <= n; ++i) {
         const double t = i * dt;
@@ -163,10 +173,10 @@ double loopReflection(const ActiveAbsorptionSettings& s, double omega, int perio
         for (std::size_t j = 0; j < block.size(); ++j)
             block.z[j] = z0[j] + eta;
         absorber.update(block, t, 0.0, target);
-        if (i > n - 4 * 400)
+        if (i > n - 4 * steps)
             sc += out.back() * std::cos(omega * t), ss += out.back() * std::sin(omega * t);
     }
-    return 2 * std::hypot(sc, ss) / (4 * 400) / a;
+    return 2 * std::hypot(sc, ss) / (4 * steps) / a;
 }
 } // namespace
 
@@ -193,17 +203,27 @@ TEST(ActiveAbsorption, OwnReflectionInALinearLoopIsTheLinearTheorys) {
     EXPECT_LT(absorberReflection(s, 1.5 * w), absorberReflection(s, 2 * w));
 }
 
+namespace {
+// The seawall tutorials' regular-wave settings as read at dx 0.02 (gauge a kernel radius +
+// dx/2 = 0.09 m in front, the filter half the gauge-to-face time, drift time 8 periods,
+// the mean over one period), tuned to T = 1.6 s in 0.5 m.
+ActiveAbsorptionSettings seawallTutorialSettings() {
+    ActiveAbsorptionSettings s = settings(1.6);
+    s.gaugeOffset = 0.09, s.driftTime = 12.8, s.meanWindow = 1.6;
+    double G, c;
+    absorptionGain(s, G, c);
+    s.filterTime = 0.5 * s.gaugeOffset / c;
+    return s;
+}
+} // namespace
+
 TEST(ActiveAbsorption, OverAWindowItsReflectionIsStillTheLinearTheorys) {
     // The tutorials' regular-wave settings as read: the mean over one period taken out and
     // the drift term at 8 periods, both in the theory. At the waves' frequency and its
     // harmonics the window takes nothing, so it reflects less there than the running mean
     // over the drift time (whose phase adds to the drift term's); between them (1.5 f) it
     // takes something, and the theory says how much.
-    ActiveAbsorptionSettings s = settings(1.6);
-    s.gaugeOffset = 0.09, s.driftTime = 12.8, s.meanWindow = 1.6;
-    double G, c;
-    absorptionGain(s, G, c);
-    s.filterTime = 0.5 * s.gaugeOffset / c;
+    ActiveAbsorptionSettings s = seawallTutorialSettings();
     ActiveAbsorptionSettings running = s;
     running.meanWindow = 0;
     const double w = 2 * M_PI / 1.6;
@@ -219,4 +239,57 @@ TEST(ActiveAbsorption, OverAWindowItsReflectionIsStillTheLinearTheorys) {
             loop, theory);
         EXPECT_NEAR(loop, theory, 0.01 + 0.1 * theory) << "f / f_tuned " << f;
     }
+}
+
+TEST(ActiveAbsorption,
+     ItsHarmonicsCorrectedReflectNothingInTheLoopAndBetweenThemWhatTheTheorySays) {
+    // The tutorials' regular-wave settings at dx 0.02 (gauge 0.09 m, T = 1.6 s in 0.5 m):
+    // without the harmonics' correction the 2nd and 3rd harmonics come back 12 % and 64 %.
+    ActiveAbsorptionSettings s = seawallTutorialSettings();
+    ActiveAbsorptionSettings corrected = s;
+    corrected.harmonics = 3, corrected.harmonicPeriod = 1.6;
+    const double w = 2 * M_PI / 1.6;
+    EXPECT_GT(absorberReflection(s, 3 * w), 0.5);
+    for (double f : {1.0, 2.0, 3.0}) {
+        // 16 of the waves' periods: the third harmonic's correction settles over ~2 T (its
+        // window's estimate feeds back through its own outgoing wave); 1,600 steps a period
+        // at 3 f keep the delay's rounding (2 % with 400) out of it.
+        const double loop = loopReflection(corrected, f * w, 16 * int(f), 1600 * int(f) / 3);
+        std::printf("harmonics corrected, f / f_tuned %.1f: reflection %.4f in the loop "
+                    "(uncorrected %.4f by linear theory)\n",
+                    f, loop, absorberReflection(s, f * w));
+        EXPECT_LT(loop, 0.01) << "f / f_tuned " << f;
+    }
+    // Between the harmonics each correction's window passes part of it (its sidelobes).
+    for (double f : {0.5, 1.5, 2.5}) {
+        const double theory = absorberReflection(corrected, f * w),
+                     loop = loopReflection(corrected, f * w, 16);
+        std::printf("harmonics corrected, f / f_tuned %.1f: reflection %.4f in the loop, %.4f "
+                    "by linear theory\n",
+                    f, loop, theory);
+        EXPECT_NEAR(loop, theory, 0.01 + 0.1 * theory) << "f / f_tuned " << f;
+    }
+}
+
+TEST(ActiveAbsorption, HarmonicsAreReadForRegularWavesAndRestartExactly) {
+    ActiveAbsorptionSettings s = settings(1.6);
+    auto plain = parseDictionary("activeAbsorption yes;", "waveProperties");
+    ASSERT_TRUE(readActiveAbsorption(*plain, 0.09, 1.6, true, s));
+    EXPECT_EQ(s.harmonics, 0); // off unless asked for
+    auto asked = parseDictionary("activeAbsorption { harmonics 3; }", "waveProperties");
+    ASSERT_TRUE(readActiveAbsorption(*asked, 0.09, 1.6, true, s));
+    EXPECT_EQ(s.harmonics, 3);
+    EXPECT_DOUBLE_EQ(s.harmonicPeriod, 1.6);
+    // A level that moves at the second harmonic, then a restart half-way through a window:
+    // the harmonics' windows read back and go on bit for bit.
+    const double dx = 0.02;
+    StillTarget target;
+    ActiveAbsorption a(s, makeKernel("wendlandC2", 2 * dx), 1000, dx);
+    const Particles still = water(dx, 0), raised = water(dx, dx);
+    for (int i = 1; i <= 500; ++i)
+        a.update(std::sin(2 * M_PI * 2 * i * 0.01 / 1.6) > 0 ? raised : still, i * 0.01, 0.0,
+                 target);
+    EXPECT_NE(a.stateEntries().find("harmonic3Sin"), std::string::npos);
+    EXPECT_NE(a.velocity(), 0.0);
+    expectRestartIsExact(a, s, dx, raised, 501, 600);
 }

@@ -30,17 +30,26 @@
 // held offset moves the paddle by up to G b driftTime / e, returning over a few driftTimes;
 // in a short closed flume the paddle's own effect on the level slows that return to
 // minutes (measured: the flare seawall's paddle 6 cm back for 40 s).
+// One gain and one delay are right at one frequency only. For regular waves, 'harmonics n'
+// gives the harmonics 1..n of the difference, taken over the last period, what makes the
+// correction exact there (harmonicCorrections): the free second and third harmonics that a
+// seawall sends back (12 % and 64 % re-reflected in the seawall tutorials at dx 0.02) are
+// then absorbed too. Off by default: between the harmonics it reflects more (1.5 f: 26 %
+// against 15 %), and in the seawall tutorials it changed neither q nor the slow swing of
+// the incident wave (README of tutorials/flareSeawall).
 //   wavemaker { ...; activeAbsorption yes; }
 //   wavemaker { ...; activeAbsorption { gaugeOffset 0.1; driftTime 12.8; filterTime 0.03;
-//   period 1.6; meanWindow 1.6; } }
+//   period 1.6; meanWindow 1.6; harmonics 3; } }
 #include "nami/boundaries/PaddleMotion.hpp"
 #include "nami/boundaries/WindowMean.hpp"
 #include "nami/dictionary/Dictionary.hpp"
 #include "nami/measurement/SurfaceGauges.hpp"
 
+#include <complex>
 #include <deque>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace nami {
 
@@ -52,14 +61,16 @@ struct ActiveAbsorptionSettings {
     double filterTime = 0;      // [s]; <= the gauge-to-face travel time, default half of it
     double period = 0;          // tuning period [s]; 0: shallow water
     double meanWindow = 0;      // [s]; window of the mean taken out; 0: running mean over driftTime
+    int harmonics = 0; // harmonics 1..n of harmonicPeriod corrected (regular waves; 0: none)
+    double harmonicPeriod = 0; // the waves' period [s]
     double g = 9.81;
 };
 
 // From 'activeAbsorption yes|no' or '{ gaugeOffset; driftTime; filterTime; period;
-// meanWindow; }' in 'wavemaker'; 'defaultOffset' and 'defaultPeriod' (the motion's) are
-// used when not given; meanWindow defaults to the period when the motion is 'periodic'
-// (regular waves), else to 0. False when it is off or absent. settings.depth and g must be
-// set before.
+// meanWindow; harmonics; }' in 'wavemaker'; 'defaultOffset' and 'defaultPeriod' (the
+// motion's) are used when not given; meanWindow defaults to the period when the motion is
+// 'periodic' (regular waves), else to 0; harmonics to 0 (harmonicPeriod is the periodic
+// motion's period). False when it is off or absent. settings.depth and g must be set before.
 bool readActiveAbsorption(const Dictionary& wavemaker, double defaultOffset, double defaultPeriod,
                           bool periodic, ActiveAbsorptionSettings& settings);
 
@@ -78,6 +89,15 @@ void absorptionGain(const ActiveAbsorptionSettings& settings, double& gain, doub
 // seawall flume. The mean taken out (over meanWindow, or the running mean) and the drift
 // term are in it; left out: the evanescent modes at the paddle.
 double absorberReflection(const ActiveAbsorptionSettings& settings, double omega);
+
+// Regular waves' harmonics n = 1..harmonics: the broadband correction's gain and delay are
+// those of the tuning period, right at the first harmonic only; the second's waves are
+// slower (the gauge-to-face delay too short) and the third's need 1.5 times the gain
+// (m1 -> 2 in deep water), so they come back 12 % and 64 % in the seawall tutorials at
+// dx 0.02. Q_n is what each harmonic's Fourier coefficient over the last period (of the
+// same difference) adds to the gain so that F e^{-ikd} = 1 there: by linear theory no
+// reflection at n f (the drift term's too), the window's sidelobes changing it between them.
+std::vector<std::complex<double>> harmonicCorrections(const ActiveAbsorptionSettings& settings);
 
 class ActiveAbsorption {
 public:
@@ -105,6 +125,8 @@ private:
     double time_ = 0, xc_ = 0, uc_ = 0, ac_ = 0;
     double filtered_ = 0, meanDifference_ = 0; // low-passed level; mean of the difference
     WindowMean windowMean_;                    // when meanWindow > 0
+    std::vector<std::complex<double>> harmonicGain_;    // Q_n
+    std::vector<WindowMean> harmonicCos_, harmonicSin_; // means of difference x cos / sin(n w t)
     bool started_ = false;
     std::deque<std::pair<double, double>> history_; // (t, filtered eta), the last 'delay_'
     double delayedMeasurement(double t) const;
