@@ -182,7 +182,7 @@ TEST(HardCases, GreenWaterOnTheFlareFaceTurnsBack) {
     std::size_t turnedBack = 0;
     const test::HardCaseCheck c = test::inspectRun(dir, [&](double, const Particles& pa) {
         for (std::size_t i = 0; i < pa.size(); ++i) {
-            if (!pa.isFluid(i) || pa.x[i] < 4.6 || pa.x[i] > 5.0) continue;
+            if (!pa.isFluid(i) || pa.x[i] < 6.6 || pa.x[i] > 7.0) continue; // the face
             highest = std::max(highest, pa.z[i]);
             if (pa.z[i] > 0.55 && pa.vx[i] < -0.2) ++turnedBack; // up the face, going seaward
         }
