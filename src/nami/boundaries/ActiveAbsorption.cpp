@@ -31,9 +31,7 @@ constexpr int maxHarmonics = 6;
 double gaugeDelay(const ActiveAbsorptionSettings& s, double speed) {
     return std::max(0.0, s.gaugeOffset / speed - s.filterTime);
 }
-} // namespace
 
-namespace {
 const std::complex<double> I(0, 1);
 
 // (e^{i x W} - 1) / (i x W): a mean over the last W seconds, for e^{-i x t}; 1 at x = 0.
@@ -150,7 +148,7 @@ namespace {
 
 // Restart entries of harmonic j's window means: harmonic1Cos, harmonic1Sin, ...
 std::string harmonicKeyword(const char* part, std::size_t j) {
-    return "harmonic" + std::to_string(j + 1) + (part[0] == 'c' ? "Cos" : "Sin");
+    return "harmonic" + std::to_string(j + 1) + part;
 }
 
 GaugeSettings absorberGauge(const ActiveAbsorptionSettings& s, double dx) {
@@ -253,8 +251,8 @@ std::string ActiveAbsorption::stateEntries() const {
     s << " );\n";
     if (s_.meanWindow > 0) s << windowMean_.stateEntry("windowMean");
     for (std::size_t j = 0; j < harmonicGain_.size(); ++j)
-        s << harmonicCos_[j].stateEntry(harmonicKeyword("cos", j))
-          << harmonicSin_[j].stateEntry(harmonicKeyword("sin", j));
+        s << harmonicCos_[j].stateEntry(harmonicKeyword("Cos", j))
+          << harmonicSin_[j].stateEntry(harmonicKeyword("Sin", j));
     return s.str();
 }
 
@@ -262,8 +260,8 @@ void ActiveAbsorption::restoreState(const Dictionary& d) {
     std::vector<std::string> keywords{"time",     "displacement",   "velocity", "acceleration",
                                       "filtered", "meanDifference", "history",  "windowMean"};
     for (std::size_t j = 0; j < std::size_t(maxHarmonics); ++j) {
-        keywords.push_back(harmonicKeyword("cos", j));
-        keywords.push_back(harmonicKeyword("sin", j));
+        keywords.push_back(harmonicKeyword("Cos", j));
+        keywords.push_back(harmonicKeyword("Sin", j));
     }
     d.checkKeywords(keywords);
     time_ = d.get<double>("time");
@@ -280,9 +278,9 @@ void ActiveAbsorption::restoreState(const Dictionary& d) {
     // A state saved without the window (a running mean) starts the window afresh.
     if (s_.meanWindow > 0 && d.found("windowMean")) windowMean_.restoreState(d, "windowMean");
     for (std::size_t j = 0; j < harmonicGain_.size(); ++j)
-        if (d.found(harmonicKeyword("cos", j))) {
-            harmonicCos_[j].restoreState(d, harmonicKeyword("cos", j));
-            harmonicSin_[j].restoreState(d, harmonicKeyword("sin", j));
+        if (d.found(harmonicKeyword("Cos", j))) {
+            harmonicCos_[j].restoreState(d, harmonicKeyword("Cos", j));
+            harmonicSin_[j].restoreState(d, harmonicKeyword("Sin", j));
         }
 }
 
