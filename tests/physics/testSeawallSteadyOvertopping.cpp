@@ -7,8 +7,8 @@
 //   displaced (depth x drift) is the initial volume, to within what the drift's follower
 //   still lags behind the removed volume; the paddle's particles have moved by it;
 // - its mean level: the mean of all gauges over 40-60 s is within 5 mm of that over
-//   10-30 s (without compensation the overtopped volume, ~0.1 m3/m more by then, spread
-//   over the ~5 m of flume, lowers it by ~2 cm);
+//   10-30 s (without compensation the overtopped volume, ~0.15 m3/m more by then, spread
+//   over the ~7 m of flume, lowers it by ~2 cm);
 // - the waves: the mean height at gauge 6 over 40-60 s is within 5 % of that over 10-30 s.
 // The rate itself (printed: q over 10-35 s and 35-60 s) is ~10 particles per wave at this
 // resolution; bench/seawallSteady measures its steadiness at dx 0.02 m.

@@ -1,6 +1,8 @@
 // A short coarse verticalSeawall run overtops (q > 0), its particle ledger balances
 // exactly (fluid in the domain + overtopped = initial), and countOvertopping, from the
-// saved snapshots, agrees with the in-run count at every snapshot.
+// saved snapshots, agrees with the in-run count at every snapshot. (The run has a splash
+// particle taken out past the control line near t = 8.9 s, before the next count: it went
+// over the wall, and both counts book it as overtopped.)
 #include "CaseRunner.hpp"
 
 #include "nami/io/ParticleVtk.hpp"

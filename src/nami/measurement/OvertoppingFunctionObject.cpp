@@ -51,6 +51,19 @@ public:
         table_.row({time, counter_.volume(), double(counter_.count())});
         t_.push_back(time), v_.push_back(counter_.volume());
     }
+    // A splash particle past the line, taken out before the next count, went over the wall:
+    // counted here, so the count from the snapshots (countOvertopping) is the same.
+    void claimRemoved(const Particles& pa, std::vector<char>& marks) override {
+        std::vector<std::int64_t> ids;
+        std::vector<double> masses;
+        for (std::size_t i = 0; i < pa.size(); ++i)
+            if (marks[i] == Simulation::strayRemoval && pa.isFluid(i) &&
+                (pa.x[i] >= counter_.xLine() || counter_.counted(pa.id[i]))) {
+                marks[i] = Simulation::overtoppedRemoval;
+                ids.push_back(pa.id[i]), masses.push_back(pa.m[i]);
+            }
+        counter_.countVanished(ids, masses); // those not counted yet
+    }
     void finish(double time) override {
         const double q = meanDischarge(t_, v_, from_, std::min(to_, time));
         char line[256];

@@ -127,20 +127,29 @@ std::string Simulation::restoreNeighbourOrigin(const NeighbourOrigin& o) {
 }
 
 void Simulation::removeOvertopped(const std::vector<char>& remove) {
-    std::vector<std::size_t> keep;
-    keep.reserve(pa_.size());
-    double volume = 0; // per metre width
+    std::vector<char> marks(remove.size(), keep);
+    for (std::size_t i = 0; i < remove.size(); ++i)
+        if (remove[i]) marks[i] = overtoppedRemoval;
+    removeMarked(marks);
+}
+
+void Simulation::removeMarked(const std::vector<char>& marks) {
+    std::vector<std::size_t> kept;
+    kept.reserve(pa_.size());
+    double volume = 0; // overtopped, per metre width
     for (std::size_t i = 0; i < pa_.size(); ++i) {
-        if (remove[i] && pa_.isFluid(i)) {
-            ++overtopped_;
-            volume += pa_.m[i] / prm_.eos.rho0;
+        if (marks[i] != keep && pa_.isFluid(i)) {
+            if (marks[i] == overtoppedRemoval)
+                ++overtopped_, volume += pa_.m[i] / prm_.eos.rho0;
+            else
+                ++removedStray_;
             continue;
         }
-        keep.push_back(i);
+        kept.push_back(i);
     }
-    if (keep.size() == pa_.size()) return;
-    if (compensation_) compensation_->addVolume(volume);
-    compact(keep);
+    if (kept.size() == pa_.size()) return;
+    if (compensation_ && volume > 0) compensation_->addVolume(volume);
+    compact(kept);
 }
 
 void Simulation::compact(const std::vector<std::size_t>& keep) {
@@ -154,11 +163,10 @@ void Simulation::compact(const std::vector<std::size_t>& keep) {
     listValid_ = false;
 }
 
-std::vector<std::string> Simulation::removeStraySplash() {
-    std::vector<std::string> lines;
+std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) const {
+    lines.clear();
     const double rho0 = settings_.eos.rho0;
-    std::vector<char> remove(pa_.size(), 0);
-    bool any = false;
+    std::vector<char> marks(pa_.size(), keep);
     for (std::size_t i = 0; i < pa_.size(); ++i) {
         const double ratio = pa_.rho[i] / rho0;
         if (!pa_.isFluid(i) || (ratio > 0.7 && ratio < 1.3) || !std::isfinite(ratio)) continue;
@@ -183,16 +191,9 @@ std::vector<std::string> Simulation::removeStraySplash() {
           << pa_.vx[i] << ", " << pa_.vz[i] << ") m/s, rho/rho0 " << ratio
           << ", fluid kernel sum " << support;
         lines.push_back(s.str());
-        remove[i] = 1, any = true;
+        marks[i] = strayRemoval;
     }
-    if (!any) return lines;
-    std::vector<std::size_t> keep;
-    keep.reserve(pa_.size());
-    for (std::size_t i = 0; i < pa_.size(); ++i)
-        if (!remove[i]) keep.push_back(i);
-    removedStray_ += pa_.size() - keep.size();
-    compact(keep);
-    return lines;
+    return marks;
 }
 
 Simulation::Ledger Simulation::ledger() const {

@@ -71,6 +71,8 @@ public:
     // Takes the particles with remove[i] != 0 out of the computation (water that has
     // overtopped and been counted); they are booked in the ledger as 'overtopped'.
     void removeOvertopped(const std::vector<char>& remove);
+    // What removeMarked does with a particle.
+    enum Removal : char { keep = 0, strayRemoval = 1, overtoppedRemoval = 2 };
     // The particle ledger: fluid in the domain + overtopped + removed otherwise = initial.
     struct Ledger {
         std::size_t initial = 0, inDomain = 0, overtopped = 0, removedOther = 0;
@@ -80,14 +82,17 @@ public:
     void setLedgerHistory(std::size_t initial, std::size_t overtopped, std::size_t removedOther) {
         initialFluid_ = initial, overtopped_ = overtopped, removedStray_ = removedOther;
     }
-    // Takes out every stray splash particle: a fluid particle whose density has left the
-    // plausible band (0.7-1.3 rho0, checkState) while it has little water around it (the
-    // fluid's kernel sum, sum_b V_b W_ab with itself, below strayFluidSupport; ~1 inside
-    // the water, 0.4-0.5 for a film's or a jet's particle). Booked in the ledger as
-    // 'removed otherwise'; returns one line per particle (id, position, velocity, density,
-    // support) for the log. A particle with water all round it is left for checkState.
+    // Marks every stray splash particle strayRemoval: a fluid particle whose density has
+    // left the plausible band (0.7-1.3 rho0, checkState) while it has little water around
+    // it (the fluid's kernel sum, sum_b V_b W_ab with itself, below strayFluidSupport; ~1
+    // inside the water, 0.4-0.5 for a film's or a jet's particle); one line per marked
+    // particle, in index order, in 'lines' (id, position, velocity, density, support) for
+    // the log. A particle with water all round it is left for checkState.
     static constexpr double strayFluidSupport = 0.75;
-    std::vector<std::string> removeStraySplash();
+    std::vector<char> findStraySplash(std::vector<std::string>& lines) const;
+    // Takes out the particles marked strayRemoval (booked 'removed otherwise') and
+    // overtoppedRemoval (booked 'overtopped', and made good by the volume compensation).
+    void removeMarked(const std::vector<char>& marks);
 
     void step(double dt);
     // Called when the state is written: the verlet integrator restarts its sequence with an

@@ -466,12 +466,25 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
         sim.setTime(t); // the loop's time is the reference (no drift from summing dt)
 
         if (ctl.removeStraySplash) {
-            const std::vector<std::string> removedNow = sim.removeStraySplash();
-            for (const std::string& line : removedNow)
-                std::printf("Removed a stray splash particle at t = %.9g s: %s\n", t, line.c_str());
+            std::vector<std::string> lines;
+            std::vector<char> marks = sim.findStraySplash(lines);
+            if (!lines.empty()) {
+                for (auto& f : functions)
+                    f->claimRemoved(sim.particles(), marks);
+                std::size_t k = 0; // lines are in index order
+                for (std::size_t i = 0; i < marks.size(); ++i)
+                    if (marks[i] != Simulation::keep)
+                        std::printf("Removed a %s at t = %.9g s: %s\n",
+                                    marks[i] == Simulation::overtoppedRemoval
+                                        ? "splash particle past the overtopping line (counted as "
+                                          "overtopped)"
+                                        : "stray splash particle",
+                                    t, lines[k++].c_str());
+                sim.removeMarked(marks);
+            }
             // A few drops are spray the model cannot carry; many are a flow going unstable.
             // (The ledger counts the water afresh: only when something was removed.)
-            const Simulation::Ledger l = removedNow.empty() ? Simulation::Ledger{} : sim.ledger();
+            const Simulation::Ledger l = lines.empty() ? Simulation::Ledger{} : sim.ledger();
             const std::size_t removed = l.removedOther;
             const std::size_t allowed = std::max<std::size_t>(10, l.initial / 1000);
             if (removed > allowed)
