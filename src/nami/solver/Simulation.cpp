@@ -127,7 +127,7 @@ std::string Simulation::restoreNeighbourOrigin(const NeighbourOrigin& o) {
 }
 
 void Simulation::removeOvertopped(const std::vector<char>& remove) {
-    std::vector<char> marks(remove.size(), keep);
+    std::vector<char> marks(remove.size(), notRemoved);
     for (std::size_t i = 0; i < remove.size(); ++i)
         if (remove[i]) marks[i] = overtoppedRemoval;
     removeMarked(marks);
@@ -138,7 +138,7 @@ void Simulation::removeMarked(const std::vector<char>& marks) {
     kept.reserve(pa_.size());
     double volume = 0; // overtopped, per metre width
     for (std::size_t i = 0; i < pa_.size(); ++i) {
-        if (marks[i] != keep && pa_.isFluid(i)) {
+        if (marks[i] != notRemoved && pa_.isFluid(i)) {
             if (marks[i] == overtoppedRemoval)
                 ++overtopped_, volume += pa_.m[i] / prm_.eos.rho0;
             else
@@ -166,7 +166,7 @@ void Simulation::compact(const std::vector<std::size_t>& keep) {
 std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) const {
     lines.clear();
     const double rho0 = settings_.eos.rho0;
-    std::vector<char> marks(pa_.size(), keep);
+    std::vector<char> marks(pa_.size(), notRemoved);
     for (std::size_t i = 0; i < pa_.size(); ++i) {
         const double ratio = pa_.rho[i] / rho0;
         if (!pa_.isFluid(i) || (ratio > 0.7 && ratio < 1.3) || !std::isfinite(ratio)) continue;

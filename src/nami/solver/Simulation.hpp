@@ -72,7 +72,7 @@ public:
     // overtopped and been counted); they are booked in the ledger as 'overtopped'.
     void removeOvertopped(const std::vector<char>& remove);
     // What removeMarked does with a particle.
-    enum Removal : char { keep = 0, strayRemoval = 1, overtoppedRemoval = 2 };
+    enum Removal : char { notRemoved = 0, strayRemoval = 1, overtoppedRemoval = 2 };
     // The particle ledger: fluid in the domain + overtopped + removed otherwise = initial.
     struct Ledger {
         std::size_t initial = 0, inDomain = 0, overtopped = 0, removedOther = 0;

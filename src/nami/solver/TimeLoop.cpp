@@ -473,7 +473,7 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
                     f->claimRemoved(sim.particles(), marks);
                 std::size_t k = 0; // lines are in index order
                 for (std::size_t i = 0; i < marks.size(); ++i)
-                    if (marks[i] != Simulation::keep)
+                    if (marks[i] != Simulation::notRemoved)
                         std::printf("Removed a %s at t = %.9g s: %s\n",
                                     marks[i] == Simulation::overtoppedRemoval
                                         ? "splash particle past the overtopping line (counted as "
