@@ -20,7 +20,30 @@ endif()
 
 # The pair loops gain about 20 % from this CPU's instruction set (FMA, AVX), measured on
 # the dam break (bench/README.md). A build for other machines turns it off.
-option(NAMI_NATIVE "Compile the library for the building machine's CPU (-march=native)" ON)
+option(NAMI_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
+# Every target with the same instruction set: the pair loops' Lanes (src/nami/core/Lanes.hpp)
+# pass through inline functions that executables and tests include too, and one vector
+# type must mean one calling convention throughout.
+include(CheckCXXCompilerFlag)
+if(NAMI_NATIVE)
+  check_cxx_compiler_flag(-march=native NAMI_HAS_MARCH_NATIVE)
+  if(NAMI_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+    # The eight doubles of Lanes in one AVX-512 register where the CPU has them: split in
+    # two halves they went through memory around the square root (a store-forwarding
+    # stall that cost a third of the density pass).
+    check_cxx_compiler_flag(-mprefer-vector-width=512 NAMI_HAS_PREFER_512)
+    if(NAMI_HAS_PREFER_512)
+      add_compile_options(-mprefer-vector-width=512)
+    endif()
+  endif()
+endif()
+# (GCC notes that a 64-byte vector type passes differently without AVX-512; all of this
+# build is compiled alike.)
+check_cxx_compiler_flag(-Wno-psabi NAMI_HAS_NO_PSABI)
+if(NAMI_HAS_NO_PSABI)
+  add_compile_options(-Wno-psabi)
+endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)

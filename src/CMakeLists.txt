@@ -9,10 +9,6 @@ target_link_libraries(nami
   PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS nami MODULES ${VTK_LIBRARIES})
 install(TARGETS nami LIBRARY DESTINATION lib)
-if(NAMI_NATIVE)
-  include(CheckCXXCompilerFlag)
-  check_cxx_compiler_flag(-march=native NAMI_HAS_MARCH_NATIVE)
-  if(NAMI_HAS_MARCH_NATIVE)
-    target_compile_options(nami PRIVATE -march=native)
-  endif()
-endif()
+# No errno from the math functions: a sqrt that may set errno is a call the compiler cannot
+# vectorise, and nothing here reads errno (non-finite values are checked for instead).
+target_compile_options(nami PRIVATE -fno-math-errno)

@@ -18,6 +18,8 @@ add_test(NAME cli.brokenDictionaries
 # The particle file opened by Python's meshio (Debian python3-meshio).
 add_executable(writeSampleParticles io/writeSampleParticles.cpp)
 target_link_libraries(writeSampleParticles PRIVATE nami)
+# Its values are compared bit for bit with numpy's (0.1 i + 1e-9 i): no fused multiply-add.
+target_compile_options(writeSampleParticles PRIVATE -ffp-contract=off)
 add_test(NAME io.meshioReadsParticles
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/meshio_reads_particles.py
           $<TARGET_FILE:writeSampleParticles> ${CMAKE_CURRENT_BINARY_DIR}/meshio_sample.vtu)

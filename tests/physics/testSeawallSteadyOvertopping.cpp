@@ -6,10 +6,15 @@
 // - the flume's water: the fluid left in the domain plus what the paddle's drift has
 //   displaced (depth x drift) is the initial volume, to within what the drift's follower
 //   still lags behind the removed volume; the paddle's particles have moved by it;
-// - its mean level: the mean of all gauges over 40-60 s is within 5 mm of that over
+// - its mean level: the mean of all gauges over 40-60 s is within 7 mm of that over
 //   10-30 s (without compensation the overtopped volume, ~0.15 m3/m more by then, spread
 //   over the ~7 m of flume, lowers it by ~2 cm);
-// - the waves: the mean height at gauge 6 over 40-60 s is within 5 % of that over 10-30 s.
+// - the waves: the mean height at gauge 6 over 40-60 s is within 8 % of that over 10-30 s.
+// Both are single 60 s runs of a chaotic flow: the same case run four times, its
+// trajectory perturbed at round-off level (summation order, the neighbour search's skin),
+// gave a level change of -3.9, -4.6, -4.7, -5.0 mm and a change of H6 of -2.4, -3.0,
+// -3.2, -6.6 % (2026-12-19). Of the level's fall, ~3 mm is the volume the follower still
+// owes at 60 s (0.022 m3/m over the flume); the bounds were 5 mm and 5 %, set on one run.
 // The rate itself (printed: q over 10-35 s and 35-60 s) is ~10 particles per wave at this
 // resolution; bench/seawallSteady measures its steadiness at dx 0.02 m.
 #include "CaseRunner.hpp"
@@ -107,6 +112,6 @@ TEST(VerticalSeawall, SixtySecondsCompensatedFlumeKeepsItsWaterLevelAndWaves) {
     EXPECT_LE(shortfall, lagBound);
     EXPECT_NEAR(moved, paddle.columns[1].back(), 1e-6);
     EXPECT_GT(drift, 0.5 * removed / depth);
-    EXPECT_NEAR(level2, level1, 0.005);
-    EXPECT_NEAR(h2.meanHeight, h1.meanHeight, 0.05 * h1.meanHeight);
+    EXPECT_NEAR(level2, level1, 0.007);
+    EXPECT_NEAR(h2.meanHeight, h1.meanHeight, 0.08 * h1.meanHeight);
 }

@@ -42,14 +42,14 @@ Particles jitteredPatch() {
 struct Pass {
     Particles pa;
     WendlandC2 kernel{2 * dx};
-    NeighbourList nl;
+    CellStencil stencil;
     InteractionParams prm;
     DensityRateFactors f;
     explicit Pass(Particles p) : pa(std::move(p)) {
         CellList cells;
-        cells.build(pa.x, pa.z, kernel.radius());
+        cells.build(pa.x, pa.z, CellStencil::cellSize(kernel.radius()));
         pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
-        nl.build(pa.x, pa.z, pa.type, kernel.radius());
+        stencil.build(pa.x, pa.z, pa.type, kernel.radius());
         prm.eos = TaitEos(rho0, c0, 7);
         prm.diffusion = 0.1 * kernel.h * c0;
     }
@@ -64,13 +64,13 @@ struct Pass {
             std::vector<double> ax(pa.size()), az(pa.size());
             f.gradRhoX.assign(pa.size(), 0), f.gradRhoZ.assign(pa.size(), 0);
             long contacts = 0;
-            computeAcceleration<WendlandC2, MomentumForm::EnergyConserving, true>(
-                pa, nl, kernel, prm, factors, ax, az, contacts, nullptr, nullptr, &f.gradRhoX,
+            computeAcceleration<WendlandC2, MomentumForm::EnergyConserving, false, true>(
+                pa, stencil, kernel, prm, factors, ax, az, contacts, nullptr, nullptr, &f.gradRhoX,
                 &f.gradRhoZ);
-            computeDensityRate<WendlandC2, DiffusionTerm::DeltaSPH>(pa, nl, kernel, prm, f, D);
+            computeDensityRate<WendlandC2, DiffusionTerm::DeltaSPH>(pa, stencil, kernel, prm, f, D);
         } else {
-            computeDensityRate<WendlandC2, DiffusionTerm::MolteniColagrossi>(pa, nl, kernel, prm,
-                                                                             f, D);
+            computeDensityRate<WendlandC2, DiffusionTerm::MolteniColagrossi>(pa, stencil, kernel,
+                                                                             prm, f, D);
         }
         return D;
     }

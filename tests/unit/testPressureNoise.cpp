@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 using namespace nami;
 
@@ -46,4 +47,37 @@ TEST(PressureNoise, SmoothFieldReadsNothingAndACheckerboardReadsItsAmplitude) {
     EXPECT_LT(smooth.max, 1e-4 * rho0gdx); // the fitted plane is the field itself
     EXPECT_GT(noisy.rms, 0.8 * A);
     EXPECT_LT(noisy.rms, 1.5 * A);
+}
+
+// A disordered arrangement (the lattice jittered by up to 0.45 dx, as in broken water) with
+// a smooth field (hydrostatic plus a gentle curvature) must read as smooth: no particle's
+// fit may extrapolate from a stencil that lies nearly on a line. Such fits once read a
+// 6 kPa field as 150 kPa at one particle, and that particle alone made the RMS of the
+// flare's hard case 9.6 rho0 g dx.
+TEST(PressureNoise, DisorderedParticlesInASmoothFieldReadSmooth) {
+    const double dx = 0.02, rho0gdx = 1000 * 9.81 * dx;
+    const Kernel k = makeKernel("wendlandC2", 2 * dx);
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> jitter(-0.45 * dx, 0.45 * dx);
+    double worst = 0;
+    std::size_t measured = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+        Particles pa = tank(dx, 0);
+        for (std::size_t i = 0; i < pa.size(); ++i) {
+            if (pa.isFluid(i)) pa.x[i] += jitter(random), pa.z[i] += jitter(random);
+            // p = rho0 g (H - z) + 2 kPa (x - 0.5)^2 / (0.5 m)^2, smooth on the 1 m scale
+            // (the walls carry it on)
+            const double s = (pa.x[i] - 0.5) / 0.5;
+            pa.p[i] = 1000 * 9.81 * (0.5 - pa.z[i]) + 2000 * s * s;
+        }
+        const PressureNoise n = measurePressureNoise(pa, k, dx);
+        worst = std::max(worst, n.max);
+        measured += n.interior;
+    }
+    // The curvature's own share: O(dx^2 d2p/dx2) = 0.02^2 * 16 kPa/m^2 ~ 6 Pa.
+    std::printf("disordered, smooth field: largest residual %.3g Pa (%.3g rho0 g dx) over %zu "
+                "particle fits\n",
+                worst, worst / rho0gdx, measured);
+    EXPECT_GT(measured, 20u * 1250 * 6 / 10);
+    EXPECT_LT(worst, 0.25 * rho0gdx);
 }

@@ -2,6 +2,7 @@
 // wall particle closer than r0, and its reading from system/sphSchemes; and the whole
 // pass (solver/Interactions.hpp) on one particle sliding off the end of a wall.
 #include "nami/dictionary/DictionaryReader.hpp"
+#include "nami/neighbours/CellList.hpp"
 #include "nami/physics/PairTerms.hpp"
 #include "nami/physics/SchemeSettings.hpp"
 #include "nami/solver/Interactions.hpp"
@@ -117,15 +118,15 @@ TEST(WallContact, ThrowsNothingOffTheEndOfAWall) {
     ParticleFactors factors;
     for (int step = 0; step < 120; ++step) { // 0.022 s: past the end at ~6 ms
         CellList cells;
-        cells.build(pa.x, pa.z, kernel.radius());
+        cells.build(pa.x, pa.z, CellStencil::cellSize(kernel.radius()));
         pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
-        NeighbourList nl;
-        nl.build(pa.x, pa.z, pa.type, kernel.radius());
+        CellStencil stencil;
+        stencil.build(pa.x, pa.z, pa.type, kernel.radius());
         factors.update(pa, prm.eos, false);
         ax.assign(pa.size(), 0), az.assign(pa.size(), 0);
         long contacts = 0;
-        computeAcceleration<WendlandC2, MomentumForm::EnergyConserving>(pa, nl, kernel, prm,
-                                                                        factors, ax, az, contacts);
+        computeAcceleration<WendlandC2, MomentumForm::EnergyConserving, false>(
+            pa, stencil, kernel, prm, factors, ax, az, contacts);
         for (std::size_t i = 0; i < pa.size(); ++i) {
             if (!pa.isFluid(i)) continue;
             pa.vx[i] += dt * ax[i], pa.vz[i] += dt * az[i];
@@ -162,4 +163,44 @@ TEST(WallContact, ReadFromSphSchemes) {
     }
     EXPECT_ANY_THROW(parse("wallContact { range 0.5; }"));
     EXPECT_ANY_THROW(parse("wallContact maybe;"));
+}
+
+// A drop alone over a wall (no fluid particle within its kernel) is at the air's pressure,
+// whatever density it kept: at 0.83 rho0 its equation-of-state pressure (-53 kPa at
+// c0 22.6 m/s) would pull it into the wall's layers with tens of g. Only the walls' push
+// (their pressure, 0 here: no water to extrapolate from) and gravity act on it.
+TEST(WallContact, ADropInTensionIsNotDrawnIntoTheWall) {
+    const double dx = 0.04, c0 = 22.6, g = 9.81;
+    const WendlandC2 kernel(2 * dx);
+    InteractionParams prm;
+    prm.eos = TaitEos(1000, c0, 7);
+    prm.contactRadius = 0.7 * dx, prm.contactStrength = c0 * c0 / prm.contactRadius;
+    Particles pa;
+    for (int i = 0; i < 20; ++i) // a crest: its surface at z = 0
+        for (int k = 0; k < 4; ++k)
+            pa.add((i + 0.5) * dx, -(k + 0.5) * dx, 1000 * dx * dx, 1000, ParticleType::Wall);
+    pa.add(10.2 * dx, -0.5 * dx + 0.8 * dx, 1000 * dx * dx, 833, ParticleType::Fluid);
+    CellList cells;
+    cells.build(pa.x, pa.z, CellStencil::cellSize(kernel.radius()));
+    pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
+    CellStencil stencil;
+    stencil.build(pa.x, pa.z, pa.type, kernel.radius());
+    updateFluidPressure(pa, prm.eos);
+    std::size_t drop = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        if (pa.isFluid(i))
+            drop = i;
+        else
+            pa.p[i] = 0, pa.rho[i] = 1000;
+    ASSERT_LT(pa.p[drop], -5e4);
+    ParticleFactors factors;
+    factors.update(pa, prm.eos, false);
+    std::vector<double> ax(pa.size()), az(pa.size());
+    long contacts = 0;
+    computeAcceleration<WendlandC2, MomentumForm::EnergyConserving, false>(
+        pa, stencil, kernel, prm, factors, ax, az, contacts);
+    std::printf("drop at 0.83 rho0, 0.3 dx over the wall's surface: a = (%.3g, %.3g) m/s2\n",
+                ax[drop], az[drop]);
+    EXPECT_NEAR(az[drop], -g, 1e-9);
+    EXPECT_NEAR(ax[drop], 0.0, 1e-9);
 }

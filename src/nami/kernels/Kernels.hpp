@@ -4,6 +4,11 @@
 //   grad_a W_ab = (r_a - r_b) * gradFactor(|r_ab|)   (gradFactor = (dW/dr) / r)
 // References: Monaghan (1992) cubic spline; Wendland (1995) C2, 2-D normalisation
 // 7/(4 pi h^2) as in Dehnen & Aly (2012); Morris (1996) quintic spline 7/(478 pi h^2).
+// Each is written once, branch-free, as a template over the value type (a double or Lanes,
+// eight of them: core/Lanes.hpp), so the pair loops evaluate it for eight candidates at a
+// time; beyond the support it reads exactly 0.
+#include "nami/core/Lanes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -12,30 +17,43 @@
 
 namespace nami {
 
-struct CubicSpline {
+// W(r) and gradFactor(r) of a kernel, for a double and for Lanes, from its templates
+// value(r) and grad(r) (plain overloads, so that W(0) means W(0.0)).
+template <class K> struct KernelEvaluation {
+    double W(double r) const { return self().value(r); }
+    Lanes W(Lanes r) const { return self().value(r); }
+    double gradFactor(double r) const { return self().grad(r); }
+    Lanes gradFactor(Lanes r) const { return self().grad(r); }
+
+private:
+    const K& self() const { return static_cast<const K&>(*this); }
+};
+
+struct CubicSpline : KernelEvaluation<CubicSpline> {
     static constexpr double supportFactor = 2.0; // W = 0 for r >= 2h
     static constexpr const char* name = "cubicSpline";
     double h, invH, sigma;
     explicit CubicSpline(double h_) : h(h_), invH(1 / h_), sigma(10.0 / (7.0 * M_PI * h_ * h_)) {}
     double radius() const { return supportFactor * h; }
-    double W(double r) const {
-        const double q = r * invH;
-        if (q < 1) return sigma * (1 - 1.5 * q * q + 0.75 * q * q * q);
-        if (q < 2) return sigma * 0.25 * (2 - q) * (2 - q) * (2 - q);
-        return 0;
+
+    // W = sigma (1 - 1.5 q^2 + 0.75 q^3) for q < 1, sigma (2 - q)^3 / 4 for 1 <= q < 2,
+    // i.e. sigma ((2 - q)+^3 / 4 - (1 - q)+^3).
+    template <class T> T value(T r) const {
+        const T q = r * invH;
+        const T a = maxLanes(2 - q, splat<T>(0)), b = maxLanes(1 - q, splat<T>(0));
+        return sigma * (0.25 * a * a * a - b * b * b);
     }
-    double gradFactor(double r) const {
-        const double q = r * invH;
-        double dWdq = 0;
-        if (q < 1)
-            dWdq = sigma * (-3 * q + 2.25 * q * q);
-        else if (q < 2)
-            dWdq = -0.75 * sigma * (2 - q) * (2 - q);
-        return r > 0 ? dWdq * invH / r : (q < 1 ? -3 * sigma * invH * invH : 0);
+    template <class T> T grad(T r) const {
+        const T q = r * invH;
+        const T a = maxLanes(2 - q, splat<T>(0)), b = maxLanes(1 - q, splat<T>(0));
+        const T dWdq = sigma * (3 * b * b - 0.75 * a * a);
+        // (dW/dq) / q -> -3 sigma as q -> 0
+        return select(r > 0, dWdq * invH / select(r > 0, r, splat<T>(1)),
+                      splat<T>(-3 * sigma * invH * invH));
     }
 };
 
-struct WendlandC2 {
+struct WendlandC2 : KernelEvaluation<WendlandC2> {
     static constexpr double supportFactor = 2.0;
     static constexpr const char* name = "wendlandC2";
     double h, invH, sigma, gradScale;
@@ -43,44 +61,48 @@ struct WendlandC2 {
         : h(h_), invH(1 / h_), sigma(7.0 / (4.0 * M_PI * h_ * h_)),
           gradScale(-5 * sigma * invH * invH) {}
     double radius() const { return supportFactor * h; }
-    // Without a branch (a = 0 from q = 2 on): pairs just outside the support, which the
-    // neighbour list's skin brings in, cost no mispredicted jump.
-    double W(double r) const {
-        const double q = r * invH;
-        const double a = std::max(1 - 0.5 * q, 0.0);
+
+    // (a = 0 from q = 2 on.)
+    template <class T> T value(T r) const {
+        const T q = r * invH;
+        const T a = maxLanes(1 - 0.5 * q, splat<T>(0));
         return sigma * a * a * a * a * (2 * q + 1);
     }
-    double gradFactor(double r) const {
+    template <class T> T grad(T r) const {
         // dW/dq = -5 q (1 - q/2)^3 sigma, so (dW/dr)/r = -5 sigma (1 - q/2)^3 / h^2: no 1/r.
-        const double a = std::max(1 - 0.5 * r * invH, 0.0);
+        const T a = maxLanes(1 - 0.5 * r * invH, splat<T>(0));
         return gradScale * a * a * a;
     }
 };
 
-struct QuinticSpline {
+struct QuinticSpline : KernelEvaluation<QuinticSpline> {
     static constexpr double supportFactor = 3.0;
     static constexpr const char* name = "quinticSpline";
     double h, invH, sigma;
     explicit QuinticSpline(double h_)
         : h(h_), invH(1 / h_), sigma(7.0 / (478.0 * M_PI * h_ * h_)) {}
     double radius() const { return supportFactor * h; }
-    double W(double r) const {
-        const double q = r * invH;
-        if (q >= 3) return 0;
-        const double a = 3 - q, b = 2 - q, c = 1 - q;
-        double w = a * a * a * a * a;
-        if (q < 2) w -= 6 * b * b * b * b * b;
-        if (q < 1) w += 15 * c * c * c * c * c;
-        return sigma * w;
+
+    // W = sigma ((3 - q)+^5 - 6 (2 - q)+^5 + 15 (1 - q)+^5).
+    template <class T> T value(T r) const {
+        T a, b, c;
+        pieces(r, a, b, c);
+        const T a2 = a * a, b2 = b * b, c2 = c * c;
+        return sigma * (a2 * a2 * a - 6 * b2 * b2 * b + 15 * c2 * c2 * c);
     }
-    double gradFactor(double r) const {
-        const double q = r * invH;
-        if (q >= 3) return 0;
-        const double a = 3 - q, b = 2 - q, c = 1 - q;
-        double d = -5 * a * a * a * a;
-        if (q < 2) d += 30 * b * b * b * b;
-        if (q < 1) d -= 75 * c * c * c * c;
-        return r > 0 ? sigma * d * invH / r : 0;
+    template <class T> T grad(T r) const {
+        T a, b, c;
+        pieces(r, a, b, c);
+        const T a2 = a * a, b2 = b * b, c2 = c * c;
+        const T d = -5 * a2 * a2 + 30 * b2 * b2 - 75 * c2 * c2;
+        return select(r > 0, sigma * d * invH / select(r > 0, r, splat<T>(1)), splat<T>(0));
+    }
+
+private:
+    template <class T> void pieces(T r, T& a, T& b, T& c) const { // (3 - q)+, (2 - q)+, (1 - q)+
+        const T q = r * invH;
+        a = maxLanes(3 - q, splat<T>(0)), b = maxLanes(2 - q, splat<T>(0));
+        c = maxLanes(1 - q, splat<T>(0));
     }
 };
 

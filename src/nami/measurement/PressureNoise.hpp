@@ -11,7 +11,10 @@
 // curvature (a coarse impact) is not mistaken for noise; a checkerboard of amplitude A
 // reads about A (the fitted plane averages it out). "Interior" means a full kernel support
 // (sum_b V_b W_ab >= 0.95 over the kernel radius, the particle itself included):
-// free-surface and splash particles, whose fit would be one-sided, are left out.
+// free-surface and splash particles, whose fit would be one-sided, are left out; so are
+// particles whose stencil lies nearly on a line (the plane's value there weights the
+// neighbours' pressures by absolute amounts summing to more than 2: an extrapolation that
+// amplifies their differences, not a measure of them).
 // The scale a test compares with is rho0 g dx, the pressure step between two rows of
 // particles at rest: noise above it makes neighbours' pressures disagree by more than
 // gravity's own gradient between them.

@@ -51,9 +51,9 @@ int CellList::cellOf(double px, double pz) const {
     return cellIndex(ix, iz);
 }
 
-int CellList::stencilRuns(int ix, int iz, int first[3], int last[3]) const {
-    const int jz0 = std::max(iz - 1, 0), jz1 = std::min(iz + 1, nz_ - 1);
-    const int jx0 = std::max(ix - 1, 0), jx1 = std::min(ix + 1, nx_ - 1);
+int CellList::stencilRuns(int ix, int iz, int reach, int* first, int* last) const {
+    const int jz0 = std::max(iz - reach, 0), jz1 = std::min(iz + reach, nz_ - 1);
+    const int jx0 = std::max(ix - reach, 0), jx1 = std::min(ix + reach, nx_ - 1);
     int runs = 0;
     if (columnMajor_)
         for (int jx = jx0; jx <= jx1; ++jx, ++runs)

@@ -24,7 +24,11 @@ public:
     const std::vector<int>& sorted() const { return sorted_; }
     // The 3 x 3 cells around cell (ix, iz) as runs of consecutive entries of sorted():
     // [first[r], last[r]) for r < the returned count (at most 3), in cell order.
-    int stencilRuns(int ix, int iz, int first[3], int last[3]) const;
+    int stencilRuns(int ix, int iz, int first[3], int last[3]) const {
+        return stencilRuns(ix, iz, 1, first, last);
+    }
+    // The same for the (2 reach + 1)^2 cells around it: at most 2 reach + 1 runs.
+    int stencilRuns(int ix, int iz, int reach, int* first, int* last) const;
 
 private:
     double x0_ = 0, z0_ = 0, invSize_ = 1;

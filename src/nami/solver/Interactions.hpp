@@ -1,10 +1,17 @@
 #pragma once
-// The interaction passes over the neighbour list, templated on the kernel (and the
-// momentum form) so that the inner loops have no virtual call, look-up or branch on
-// settings per pair.
+// The interaction passes over each particle's cell stencil (CellStencil: at most five runs
+// of consecutive particles), templated on the kernel, the momentum form and the optional
+// terms, so that the inner loops have no virtual call, look-up or branch on settings per
+// pair. The loops take eight consecutive candidates at a time (Lanes: contiguous loads,
+// one vector instruction for eight pairs), each lane summing its own share, the lanes
+// added in a fixed order at the end: the sums differ from a sequential loop's in round-off
+// only, and do not depend on the thread count. A candidate beyond the kernel's support
+// adds exactly 0 (W and its gradient vanish there), and so does the particle itself (its
+// r_ab = 0, v_ab = 0, rho_b - rho_a = 0); terms between fluid particles only carry the
+// stencil's fluid weight (1 or 0) instead of a branch.
 #include "nami/core/Vec2.hpp"
 #include "nami/kernels/Kernels.hpp"
-#include "nami/neighbours/CellList.hpp"
+#include "nami/neighbours/CellStencil.hpp"
 #include "nami/particles/Particles.hpp"
 #include "nami/physics/PairTerms.hpp"
 #include "nami/physics/TaitEos.hpp"
@@ -36,34 +43,47 @@ inline void updateFluidPressure(Particles& pa, const TaitEos& eos) {
 //   p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) / sum_f W_wf,
 // clamped at 0 so walls never pull fluid; the density follows from the equation of state.
 // a_w: the paddle's acceleration (horizontal) for its particles, 0 for the fixed walls.
+// 'scratch' holds the new pressures until all are known: the loops read the walls' p and
+// rho too (weighted 0), so none is written while they run.
 template <class K>
-void updateWallPressure(Particles& pa, const NeighbourList& nl, const K& kernel,
-                        const InteractionParams& prm, double paddleAcceleration) {
+void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel,
+                        const InteractionParams& prm, double paddleAcceleration,
+                        std::vector<double>& scratch) {
     const int n = int(pa.size());
-    const int* __restrict start = nl.start().data();
-    const std::int16_t* __restrict offset = nl.offsets().data();
-#pragma omp parallel for schedule(dynamic, 256)
+    scratch.resize(pa.size());
+    double* __restrict newP = scratch.data();
+    const double* __restrict x = pa.x.data(), * __restrict z = pa.z.data();
+    const double* __restrict p = pa.p.data(), * __restrict rho = pa.rho.data();
+    const int* __restrict type = pa.type.data();
+    const double* __restrict fluid = cells.fluidWeight();
+#pragma omp parallel for schedule(guided, 16)
     for (int w = 0; w < n; ++w) {
-        if (pa.type[w] == 0) continue;
-        double sumW = 0, sumP = 0, sumRx = 0, sumRz = 0;
-        for (int k = start[w]; k < start[w + 1]; ++k) {
-            const int f = w + offset[k];
-            const double dx = pa.x[w] - pa.x[f], dz = pa.z[w] - pa.z[f];
-            const double W = kernel.W(std::sqrt(dx * dx + dz * dz));
-            sumW += W;
-            sumP += pa.p[f] * W;
-            sumRx += pa.rho[f] * dx * W;
-            sumRz += pa.rho[f] * dz * W;
-        }
-        double p = 0;
-        if (sumW > 0) {
-            const double aw = pa.type[w] == int(ParticleType::Paddle) ? paddleAcceleration : 0.0;
+        if (type[w] == 0) continue;
+        const double xw = x[w], zw = z[w];
+        Lanes sumW{}, sumP{}, sumRx{}, sumRz{};
+        forEachCandidateBlock(cells.runs(std::size_t(w)), n, [&](int b0, auto weight) {
+            using T = decltype(weight);
+            const T dx = xw - loadLanes<T>(x + b0), dz = zw - loadLanes<T>(z + b0);
+            const T rhoF = loadLanes<T>(rho + b0);
+            const T W = kernel.W(sqrtLanes(dx * dx + dz * dz)) * weight *
+                        loadLanes<T>(fluid + b0); // fluid neighbours only
+            accumulate(sumW, W);
+            accumulate(sumP, loadLanes<T>(p + b0) * W);
+            accumulate(sumRx, rhoF * dx * W);
+            accumulate(sumRz, rhoF * dz * W);
+        });
+        const double sW = sumLanes(sumW);
+        double pw = 0;
+        if (sW > 0) {
+            const double aw = type[w] == int(ParticleType::Paddle) ? paddleAcceleration : 0.0;
             const double gx = prm.g.x - aw, gz = prm.g.z;
-            p = std::max(0.0, (sumP + gx * sumRx + gz * sumRz) / sumW);
+            pw = std::max(0.0, (sumLanes(sumP) + gx * sumLanes(sumRx) + gz * sumLanes(sumRz)) / sW);
         }
-        pa.p[w] = p;
-        pa.rho[w] = prm.eos.density(p);
+        newP[w] = pw;
     }
+#pragma omp parallel for schedule(static)
+    for (int w = 0; w < n; ++w)
+        if (type[w] != 0) pa.p[w] = newP[w], pa.rho[w] = prm.eos.density(newP[w]);
 }
 
 // Per-particle inputs of the pair loops, computed once per pass (O(N), not O(pairs)).
@@ -96,16 +116,17 @@ struct ParticleFactors {
 // 6.7 m/s and went to 0.70 rho0, stopping the run).
 template <class K>
 inline void projectOnWallNormal(int a, const double* x, const double* z, const int* type,
-                                const int* start, const std::int16_t* offset, const K& kernel,
-                                double ux, double uz, double& cx, double& cz) {
+                                const CellStencil& cells, const K& kernel, double ux, double uz,
+                                double& cx, double& cz) {
     double nx = 0, nz = 0;
-    for (int k = start[a]; k < start[a + 1]; ++k) {
-        const int b = a + offset[k];
-        if (type[b] == 0) continue;
-        const double dx = x[a] - x[b], dz = z[a] - z[b];
-        const double F = kernel.gradFactor(std::sqrt(dx * dx + dz * dz)); // <= 0
-        nx -= F * dx, nz -= F * dz;
-    }
+    const CellStencil::Runs& runs = cells.runs(std::size_t(a));
+    for (int r = 0; r < runs.count; ++r)
+        for (int b = runs.first[r]; b < runs.last[r]; ++b) {
+            if (type[b] == 0) continue;
+            const double dx = x[a] - x[b], dz = z[a] - z[b];
+            const double F = kernel.gradFactor(std::sqrt(dx * dx + dz * dz)); // <= 0
+            nx -= F * dx, nz -= F * dz;
+        }
     const double n2 = nx * nx + nz * nz;
     const double along = n2 > 0 ? (cx * nx + cz * nz) / n2 : 0.0;
     const bool push = along > 0 && ux * nx + uz * nz <= 0;
@@ -123,13 +144,9 @@ inline void projectOnWallNormal(int a, const double* x, const double* z, const i
 // (a particle with fewer than a line of neighbours: splash), the gradient is taken as 0.
 // Summed in the momentum pass (computeAcceleration), which visits the same pairs.
 struct DensityGradientSums {
-    // B = -sum F V r_ab r_ab^T (symmetric, positive: F <= 0), s = sum (rho_b - rho_a) F V r_ab
+    // B = -sum F V r_ab r_ab^T (symmetric, positive: F <= 0), s = sum (rho_b - rho_a) F V r_ab,
+    // with r_ab = (dx, dz), F V = F V_b (0 for a wall particle); summed in the pass's loop.
     double bxx = 0, bxz = 0, bzz = 0, sx = 0, sz = 0;
-    // One neighbour: r_ab = (dx, dz), FV = F V_b (0 for a wall particle), dRho = rho_b - rho_a.
-    void add(double dx, double dz, double FV, double dRho) {
-        bxx -= FV * dx * dx, bxz -= FV * dx * dz, bzz -= FV * dz * dz;
-        sx += dRho * FV * dx, sz += dRho * FV * dz;
-    }
     void solve(double& gx, double& gz) const {
         // A full support gives B = I; 0.01 of that is a particle with no neighbours across
         // one direction.
@@ -142,6 +159,22 @@ struct DensityGradientSums {
         gz = (bxx * sz - bxz * sx) / det;
     }
 };
+
+// Whether some fluid particle other than a lies within sqrt(radius2) of it. In the water
+// that is one of the particles next to it in memory (its own cell's), looked at first.
+inline bool hasFluidNeighbour(int a, const CellStencil::Runs& runs, int n, const double* x,
+                              const double* z, const double* fluid, double radius2) {
+    auto near = [&](int b) {
+        const double dx = x[a] - x[b], dz = z[a] - z[b];
+        return b != a && fluid[b] > 0 && dx * dx + dz * dz < radius2;
+    };
+    for (int k = 1; k <= 8; ++k)
+        if ((a + k < n && near(a + k)) || (a - k >= 0 && near(a - k))) return true;
+    for (int r = 0; r < runs.count; ++r)
+        for (int b = runs.first[r]; b < runs.last[r]; ++b)
+            if (near(b)) return true;
+    return false;
+}
 
 // Acceleration of fluid particles (momentum equation + gravity, + wall contact); returns
 // max |a|. 'contacts' counts the fluid particles that felt the wall-contact term.
@@ -156,8 +189,8 @@ struct DensityGradientSums {
 // With (gradRhoX, gradRhoZ) given, the same loop also sums each fluid particle's
 // renormalised density gradient (DensityGradientSums above) for the delta-SPH diffusion of the
 // density pass that follows at the same positions and densities: no pass of its own.
-template <class K, MomentumForm M, bool Gradient = false>
-double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K& kernel,
+template <class K, MomentumForm M, bool Viscous, bool Gradient = false>
+double computeAcceleration(const Particles& pa, const CellStencil& cells, const K& kernel,
                            const InteractionParams& prm, const ParticleFactors& f,
                            std::vector<double>& ax, std::vector<double>& az, long& contacts,
                            const std::vector<double>* releaseVx = nullptr,
@@ -165,8 +198,6 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
                            std::vector<double>* gradRhoX = nullptr,
                            std::vector<double>* gradRhoZ = nullptr) {
     const int n = int(pa.size());
-    const int* __restrict start = nl.start().data();
-    const std::int16_t* __restrict offset = nl.offsets().data();
     const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
     const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
     const double* uRelease = releaseVx ? releaseVx->data() : vx;
@@ -176,63 +207,93 @@ double computeAcceleration(const Particles& pa, const NeighbourList& nl, const K
     const double* __restrict pOverRho2 = f.pOverRho2.data();
     const double* __restrict c = f.soundSpeed.data();
     const int* __restrict type = pa.type.data();
+    const double* __restrict fluid = cells.fluidWeight();
     double* gx = Gradient ? gradRhoX->data() : nullptr;
     double* gz = Gradient ? gradRhoZ->data() : nullptr;
-    const double h = kernel.h;
-    const bool viscous = prm.alpha > 0 || prm.beta > 0;
+    const double h = kernel.h, alpha = prm.alpha, beta = prm.beta;
     const double r0 = prm.contactRadius, r02 = r0 * r0, strength = prm.contactStrength;
     const double dampingRate = r0 > 0 ? 2 * std::sqrt(2 * strength / r0) : 0; // 2 sqrt2 c0/r0
+    const double radius2 = kernel.radius() * kernel.radius();
     double maxA2 = 0;
     long touched = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : maxA2) reduction(+ : touched)
+#pragma omp parallel for schedule(guided, 16) reduction(max : maxA2) reduction(+ : touched)
     for (int a = 0; a < n; ++a) {
         if (type[a] != 0) {
             ax[a] = az[a] = 0;
             if constexpr (Gradient) gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
             continue;
         }
-        const double xa = x[a], za = z[a], pA = p[a], rhoA = rho[a];
+        const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], pA = p[a], rhoA = rho[a];
         const double invRhoA = invRho[a], pOverRho2A = pOverRho2[a];
-        const double cA = viscous ? c[a] : 0;
-        double sx = 0, sz = 0, cx = 0, cz = 0;
-        double wallVx = 0, wallVz = 0; // summed velocities of the wall particles in contact
-        int inContact = 0;
-        DensityGradientSums grad;
-        for (int k = start[a]; k < start[a + 1]; ++k) {
-            const int b = a + offset[k];
-            const double dx = xa - x[b], dz = za - z[b];
-            const double r2 = dx * dx + dz * dz;
-            const double F = kernel.gradFactor(std::sqrt(r2));
-            double P = pressureTerm<M>(pA, invRhoA, pOverRho2A, p[b], invRho[b], pOverRho2[b]);
-            if (r2 < r02 && type[b] != 0) { // rare: only where a wall would leak
-                const double vDotR = (vx[a] - vx[b]) * dx + (vz[a] - vz[b]) * dz;
-                const double s = wallContactFactor(r2, r0, strength) -
-                                 wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
-                cx += s * dx;
-                cz += s * dz;
-                wallVx += uRelease[b], wallVz += wRelease[b], ++inContact;
+        const double cA = Viscous ? c[a] : 0;
+        Lanes sx{}, sz{}, bxx{}, bxz{}, bzz{}, gsx{}, gsz{};
+        Lanes nearWall{}; // > 0: some wall particle closer than the contact radius
+        const CellStencil::Runs& runs = cells.runs(std::size_t(a));
+        // A particle with no fluid particle within its kernel is a drop in the air, at the
+        // air's pressure: the tension its density may still carry (a drop keeps the
+        // density it left the water with: computeDensityRate) has nothing to pull on.
+        // Left in, it held such a drop to a wall: one at 0.83 rho0 (-53 kPa) slid along
+        // the vertical seawall's crest at dx 0.04, within its first layer, and was drawn
+        // 1.2 dx into the wall at its edge.
+        const bool drop = pA < 0 && !hasFluidNeighbour(a, runs, n, x, z, fluid, radius2);
+        const double pOwn = drop ? 0.0 : pA, pOverRho2Own = drop ? 0.0 : pOverRho2A;
+        forEachCandidateBlock(runs, n, [&](int b0, auto weight) {
+            using T = decltype(weight);
+            const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
+            const T r2 = dx * dx + dz * dz;
+            const T F = kernel.gradFactor(sqrtLanes(r2)) * weight;
+            const T fluidB = loadLanes<T>(fluid + b0);
+            const T rhoB = loadLanes<T>(rho + b0), invRhoB = loadLanes<T>(invRho + b0);
+            T P = pressureTerm<M>(pOwn, invRhoA, pOverRho2Own, loadLanes<T>(p + b0), invRhoB,
+                                  loadLanes<T>(pOverRho2 + b0));
+            if constexpr (Viscous) { // fluid pairs only
+                const T vDotR =
+                    (vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz;
+                P += fluidB * artificialViscosity(vDotR, r2, h, 0.5 * (cA + loadLanes<T>(c + b0)),
+                                                  0.5 * (rhoA + rhoB), alpha, beta);
             }
-            if (viscous && type[b] == 0) {
-                const double vDotR = (vx[a] - vx[b]) * dx + (vz[a] - vz[b]) * dz;
-                const double cMean = 0.5 * (cA + c[b]);
-                P += artificialViscosity(vDotR, r2, h, cMean, 0.5 * (rhoA + rho[b]), prm.alpha,
-                                         prm.beta);
+            const T s = loadLanes<T>(m + b0) * P * F;
+            accumulate(sx, s * dx);
+            accumulate(sz, s * dz);
+            if constexpr (Gradient) { // fluid neighbours only
+                const T FV = F * fluidB * loadLanes<T>(m + b0) * invRhoB;
+                const T dRho = rhoB - rhoA;
+                accumulate(bxx, -FV * dx * dx), accumulate(bxz, -FV * dx * dz);
+                accumulate(bzz, -FV * dz * dz);
+                accumulate(gsx, dRho * FV * dx), accumulate(gsz, dRho * FV * dz);
             }
-            const double s = m[b] * P * F;
-            sx += s * dx;
-            sz += s * dz;
-            if constexpr (Gradient) // fluid neighbours only
-                grad.add(dx, dz, F * (type[b] == 0 ? m[b] * invRho[b] : 0.0), rho[b] - rhoA);
+            accumulate(nearWall, select(r2 < r02, (1 - fluidB) * weight, splat<T>(0)));
+        });
+        if constexpr (Gradient) {
+            DensityGradientSums grad;
+            grad.bxx = sumLanes(bxx), grad.bxz = sumLanes(bxz), grad.bzz = sumLanes(bzz);
+            grad.sx = sumLanes(gsx), grad.sz = sumLanes(gsz);
+            grad.solve(gx[a], gz[a]);
         }
-        if constexpr (Gradient) grad.solve(gx[a], gz[a]);
-        if (cx != 0 || cz != 0) { // rare: a few particles a step
-            ++touched;
-            projectOnWallNormal(a, x, z, type, start, offset, kernel,
-                                uRelease[a] - wallVx / inContact,
-                                wRelease[a] - wallVz / inContact, cx, cz);
+        double cx = 0, cz = 0;
+        if (sumLanes(nearWall) > 0) {      // rare: only where a wall would leak
+            double wallVx = 0, wallVz = 0; // summed velocities of the wall particles in contact
+            int inContact = 0;
+            for (int r = 0; r < runs.count; ++r)
+                for (int b = runs.first[r]; b < runs.last[r]; ++b) {
+                    const double dx = xa - x[b], dz = za - z[b];
+                    const double r2 = dx * dx + dz * dz;
+                    if (!(r2 < r02 && type[b] != 0)) continue;
+                    const double vDotR = (vxa - vx[b]) * dx + (vza - vz[b]) * dz;
+                    const double s = wallContactFactor(r2, r0, strength) -
+                                     wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
+                    cx += s * dx;
+                    cz += s * dz;
+                    wallVx += uRelease[b], wallVz += wRelease[b], ++inContact;
+                }
+            if (cx != 0 || cz != 0) { // rare: a few particles a step
+                ++touched;
+                projectOnWallNormal(a, x, z, type, cells, kernel, uRelease[a] - wallVx / inContact,
+                                    wRelease[a] - wallVz / inContact, cx, cz);
+            }
         }
-        ax[a] = -sx + cx + prm.g.x;
-        az[a] = -sz + cz + prm.g.z;
+        ax[a] = -sumLanes(sx) + cx + prm.g.x;
+        az[a] = -sumLanes(sz) + cz + prm.g.z;
         maxA2 = std::max(maxA2, ax[a] * ax[a] + az[a] * az[a]);
     }
     contacts += touched;
@@ -267,26 +328,26 @@ struct DensityRateFactors {
 // of it.
 enum class DiffusionTerm { None, MolteniColagrossi, DeltaSPH };
 template <class K, DiffusionTerm Diffusion>
-void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& kernel,
+void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& kernel,
                         const InteractionParams& prm, const DensityRateFactors& f,
                         std::vector<double>& D) {
     const int n = int(pa.size());
-    const int* __restrict start = nl.start().data();
-    const std::int16_t* __restrict offset = nl.offsets().data();
     const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
     const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
     const double *__restrict m = pa.m.data(), *__restrict rho = pa.rho.data();
-    const double* __restrict weight = f.diffusionWeight.data();
+    const double* __restrict diffusionWeight = f.diffusionWeight.data();
     const double* __restrict rhoOverC2 = f.rhoOverC2.data();
     const double* __restrict gx = f.gradRhoX.data();
     const double* __restrict gz = f.gradRhoZ.data();
+    const double* __restrict fluid = cells.fluidWeight();
     const int* __restrict type = pa.type.data();
     const double h = kernel.h;
     const double halfG = -0.5 * prm.g.z;
     const double twoCoefficient = 2 * prm.diffusion; // 2 delta h c0
+    const double coefficient = prm.diffusion;
     const double eps2 = 0.01 * h * h;
     const double radius2 = kernel.radius() * kernel.radius();
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(guided, 16)
     for (int a = 0; a < n; ++a) {
         if (type[a] != 0) {
             D[a] = 0;
@@ -296,38 +357,44 @@ void computeDensityRate(const Particles& pa, const NeighbourList& nl, const K& k
         const double rhoOverC2A = Diffusion == DiffusionTerm::MolteniColagrossi ? rhoOverC2[a] : 0;
         const double gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
         const double gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
-        double sum = 0;
-        int fluidNeighbours = 0;
-        for (int k = start[a]; k < start[a + 1]; ++k) {
-            const int b = a + offset[k];
-            const double dx = xa - x[b], dz = za - z[b];
-            const double r2 = dx * dx + dz * dz;
-            const double F = kernel.gradFactor(std::sqrt(r2));
-            fluidNeighbours += type[b] == 0 && r2 < radius2;
-            double term = m[b] * ((vxa - vx[b]) * dx + (vza - vz[b]) * dz);
+        Lanes sum{}, fluidNeighbours{};
+        forEachCandidateBlock(cells.runs(std::size_t(a)), n, [&](int b0, auto weight) {
+            using T = decltype(weight);
+            const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
+            const T r2 = dx * dx + dz * dz;
+            const T F = kernel.gradFactor(sqrtLanes(r2)) * weight;
+            const T notSelf =
+                select(splat<T>(b0) + laneIndex<T>() != splat<T>(a), splat<T>(1), splat<T>(0));
+            accumulate(fluidNeighbours,
+                       select(r2 < radius2, loadLanes<T>(fluid + b0) * weight, splat<T>(0)) *
+                           notSelf);
+            T term = loadLanes<T>(m + b0) *
+                     ((vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz);
             if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
                 // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
                 // et al. 2019), so a stratified column at rest is left alone:
                 //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b
                 // (the wall's weight 0 leaves walls out without a branch).
-                const double rhoHydroBA = halfG * dz * (rhoOverC2A + rhoOverC2[b]);
-                term -= twoCoefficient * (rho[b] - rhoA - rhoHydroBA) * r2 / (r2 + eps2) *
-                        weight[b];
+                const T rhoHydroBA = halfG * dz * (rhoOverC2A + loadLanes<T>(rhoOverC2 + b0));
+                term -= twoCoefficient * (loadLanes<T>(rho + b0) - rhoA - rhoHydroBA) * r2 /
+                        (r2 + eps2) * loadLanes<T>(diffusionWeight + b0);
             } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
                 // Antuono et al. (2010): the difference less its linear part, from both
                 // particles' renormalised gradients, so only what no linear field explains
                 // (particle-scale noise) is diffused:
                 //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
                 //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab.
-                const double psi = 2 * (rho[b] - rhoA) + (gxA + gx[b]) * dx + (gzA + gz[b]) * dz;
-                term -= prm.diffusion * psi * r2 / (r2 + eps2) * weight[b];
+                const T psi = 2 * (loadLanes<T>(rho + b0) - rhoA) +
+                              (gxA + loadLanes<T>(gx + b0)) * dx +
+                              (gzA + loadLanes<T>(gz + b0)) * dz;
+                term -= coefficient * psi * r2 / (r2 + eps2) * loadLanes<T>(diffusionWeight + b0);
             }
-            sum += term * F;
-        }
+            accumulate(sum, term * F);
+        });
         // A particle with no fluid particle within its kernel is a drop in the air: the
         // sum, over wall particles alone, says nothing of its volume (a drop hopping down
         // a dry slope drove it below 0.7 rho0), so it keeps the density it left with.
-        D[a] = fluidNeighbours > 0 ? sum : 0.0;
+        D[a] = sumLanes(fluidNeighbours) > 0 ? sumLanes(sum) : 0.0;
     }
 }
 

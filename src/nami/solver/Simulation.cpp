@@ -38,11 +38,11 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     interact(true, false);   // accelerations of the initial state, for the first time step
 }
 
-// Rebuilds the neighbour list when some particle has moved more than skin/2 since the last
-// build (then no pair within the kernel radius can be missing from the list).
+// Rebuilds the cell stencil when some particle has moved more than skin/2 since the last
+// build (then no pair within the kernel radius can be missing from it).
 void Simulation::refreshNeighbours() {
-    if (listValid_ && listReleased_) // the freed list again, as it was
-        nl_.build(xBuild_, zBuild_, pa_.type, kernelRadius(kernel_) + skin_);
+    if (listValid_ && listReleased_) // the freed stencil again, as it was
+        stencil_.build(xBuild_, zBuild_, pa_.type, kernelRadius(kernel_) + skin_);
     listReleased_ = false;
     if (listValid_) {
         const int n = int(pa_.size());
@@ -59,18 +59,18 @@ void Simulation::refreshNeighbours() {
     buildNeighbours();
 }
 
-// The list from positions (xBuild_, zBuild_), in memory order: the particles are first sorted
-// by their cells there, so that neighbours are neighbours in memory too, and within a
-// cell by id. The order, the list's rows and so the order of every sum over neighbours
-// are then a function of the build positions and the ids alone, not of the order memory had:
-// a restarted run that builds from the same origin (NeighbourOrigin) sums as this one.
+// The stencil from positions (xBuild_, zBuild_), in memory order: the particles are first
+// sorted by their cells there, so that neighbours are neighbours in memory too, and within
+// a cell by id. The order, the stencil's runs and so the order of every sum over
+// neighbours are then a function of the build positions and the ids alone, not of the
+// order memory had: a restarted run that builds from the same origin (NeighbourOrigin)
+// sums as this one.
 void Simulation::buildNeighbours() {
     const double radius = kernelRadius(kernel_) + skin_;
-    std::vector<std::size_t> order;
-    { // (the cells go before the list makes its own)
-        CellList cells;
-        cells.build(xBuild_, zBuild_, radius);
-        order.assign(cells.sorted().begin(), cells.sorted().end());
+    CellList cells;
+    cells.build(xBuild_, zBuild_, CellStencil::cellSize(radius));
+    std::vector<std::size_t> order(cells.sorted().begin(), cells.sorted().end());
+    {
         const auto& cs = cells.cellStart();
         const int nCells = int(cs.size()) - 1;
         const std::int64_t* id = pa_.id.data();
@@ -88,10 +88,10 @@ void Simulation::buildNeighbours() {
     apply(vx0_), apply(vz0_), apply(rho0_), apply(x0_), apply(z0_);
     apply(ax_), apply(az_), apply(D_);
     apply(xBuild_), apply(zBuild_);
-    std::vector<std::size_t>().swap(order); // (freed before the list is made)
+    std::vector<std::size_t>().swap(order);
     std::vector<double>().swap(scratch);
     indexPaddle();
-    nl_.build(xBuild_, zBuild_, pa_.type, radius);
+    stencil_.build(cells, xBuild_, zBuild_, pa_.type); // (the same cells, now in order)
     listValid_ = true;
     listReleased_ = false;
 }
@@ -107,7 +107,7 @@ NeighbourOrigin Simulation::neighbourOrigin() const {
 
 void Simulation::releaseNeighbourList() {
     if (!listValid_) return;
-    nl_.release();
+    stencil_.release();
     listReleased_ = true;
 }
 
@@ -167,22 +167,33 @@ std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) c
     lines.clear();
     const double rho0 = settings_.eos.rho0;
     std::vector<char> marks(pa_.size(), notRemoved);
+    // First whether there is any, in parallel: this runs every step.
+    const long n = long(pa_.size());
+    long suspects = 0;
+#pragma omp parallel for schedule(static) reduction(+ : suspects)
+    for (long i = 0; i < n; ++i) {
+        const double ratio = pa_.rho[std::size_t(i)] / rho0;
+        suspects +=
+            pa_.isFluid(std::size_t(i)) && std::isfinite(ratio) && !(ratio > 0.7 && ratio < 1.3);
+    }
+    if (suspects == 0) return marks;
     for (std::size_t i = 0; i < pa_.size(); ++i) {
         const double ratio = pa_.rho[i] / rho0;
         if (!pa_.isFluid(i) || (ratio > 0.7 && ratio < 1.3) || !std::isfinite(ratio)) continue;
-        if (!listValid_ || listReleased_) continue; // no list to judge by: checkState decides
-        // The water around it, over the list's row (built with a skin: pairs beyond the
-        // kernel's radius read W = 0).
+        if (!listValid_ || listReleased_) continue; // no stencil to judge by: checkState decides
+        // The water around it, over its cell stencil (candidates beyond the kernel's
+        // radius read W = 0).
         double support = 0;
         std::visit(
             [&](const auto& kernel) {
                 support = pa_.m[i] / pa_.rho[i] * kernel.W(0);
-                for (int k = nl_.start()[i]; k < nl_.start()[i + 1]; ++k) {
-                    const std::size_t b = std::size_t(long(i) + nl_.offsets()[std::size_t(k)]);
-                    if (pa_.isFluid(b))
-                        support += pa_.m[b] / pa_.rho[b] *
-                                   kernel.W(std::hypot(pa_.x[i] - pa_.x[b], pa_.z[i] - pa_.z[b]));
-                }
+                const CellStencil::Runs& runs = stencil_.runs(i);
+                for (int r = 0; r < runs.count; ++r)
+                    for (int b = runs.first[r]; b < runs.last[r]; ++b)
+                        if (std::size_t(b) != i && pa_.isFluid(std::size_t(b)))
+                            support +=
+                                pa_.m[b] / pa_.rho[b] *
+                                kernel.W(std::hypot(pa_.x[i] - pa_.x[b], pa_.z[i] - pa_.z[b]));
             },
             kernel_);
         if (support >= strayFluidSupport) continue;
@@ -219,7 +230,7 @@ void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
     const std::vector<double>* releaseVz = releaseAtStepStart ? &vz0_ : nullptr;
     std::visit(
         [&](const auto& k) {
-            updateWallPressure(pa_, nl_, k, prm_, paddleAcceleration_);
+            updateWallPressure(pa_, stencil_, k, prm_, paddleAcceleration_, wallPressure_);
             if (forces) {
                 using K = std::decay_t<decltype(k)>;
                 factors_.update(pa_, prm_.eos, prm_.alpha > 0 || prm_.beta > 0);
@@ -233,16 +244,21 @@ void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
                     gx = &densityFactors_.gradRhoX, gz = &densityFactors_.gradRhoZ;
                 }
                 const bool ec = settings_.scheme.momentum == MomentumForm::EnergyConserving;
-                auto pass = [&](auto withGradient) {
+                const bool viscous = prm_.alpha > 0 || prm_.beta > 0;
+                auto pass = [&](auto withViscosity, auto withGradient) {
+                    constexpr bool V = decltype(withViscosity)::value;
                     constexpr bool G = decltype(withGradient)::value;
-                    return ec ? computeAcceleration<K, MomentumForm::EnergyConserving, G>(
-                                    pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_,
+                    return ec ? computeAcceleration<K, MomentumForm::EnergyConserving, V, G>(
+                                    pa_, stencil_, k, prm_, factors_, ax_, az_, wallContacts_,
                                     releaseVx, releaseVz, gx, gz)
-                              : computeAcceleration<K, MomentumForm::Monaghan, G>(
-                                    pa_, nl_, k, prm_, factors_, ax_, az_, wallContacts_,
+                              : computeAcceleration<K, MomentumForm::Monaghan, V, G>(
+                                    pa_, stencil_, k, prm_, factors_, ax_, az_, wallContacts_,
                                     releaseVx, releaseVz, gx, gz);
                 };
-                maxAcc_ = gradient ? pass(std::true_type{}) : pass(std::false_type{});
+                maxAcc_ = viscous ? (gradient ? pass(std::true_type{}, std::true_type{})
+                                              : pass(std::true_type{}, std::false_type{}))
+                                  : (gradient ? pass(std::false_type{}, std::true_type{})
+                                              : pass(std::false_type{}, std::false_type{}));
             }
         },
         kernel_);
@@ -261,14 +277,15 @@ void Simulation::densityRate() {
             using K = std::decay_t<decltype(k)>;
             switch (diffusion_) {
             case DiffusionTerm::None:
-                computeDensityRate<K, DiffusionTerm::None>(pa_, nl_, k, prm_, densityFactors_, D_);
+                computeDensityRate<K, DiffusionTerm::None>(pa_, stencil_, k, prm_, densityFactors_,
+                                                           D_);
                 break;
             case DiffusionTerm::DeltaSPH: // gradients from the momentum pass before it
-                computeDensityRate<K, DiffusionTerm::DeltaSPH>(pa_, nl_, k, prm_,
+                computeDensityRate<K, DiffusionTerm::DeltaSPH>(pa_, stencil_, k, prm_,
                                                                densityFactors_, D_);
                 break;
             case DiffusionTerm::MolteniColagrossi:
-                computeDensityRate<K, DiffusionTerm::MolteniColagrossi>(pa_, nl_, k, prm_,
+                computeDensityRate<K, DiffusionTerm::MolteniColagrossi>(pa_, stencil_, k, prm_,
                                                                         densityFactors_, D_);
                 break;
             }
@@ -369,28 +386,35 @@ void Simulation::step(double dt) {
 }
 
 // The paper's order: F^n -> v^{n+1} -> D with v^{n+1} -> rho^{n+1} -> r^{n+1}.
-// Positions do not move between the two passes, so one neighbour list serves both.
+// Positions do not move between the two passes, so one cell stencil serves both.
 void Simulation::symplecticEuler(double dt) {
     interact(true, false);
     const int n = int(pa_.size());
+    // (through restrict pointers: the compiler may not otherwise assume the arrays apart,
+    // and reloads them each iteration)
+    const int* __restrict type = pa_.type.data();
+    double* __restrict vx = pa_.vx.data(), * __restrict vz = pa_.vz.data();
+    double* __restrict rho = pa_.rho.data(), * __restrict x = pa_.x.data(), * __restrict z = pa_.z.data();
+    const double* __restrict ax = ax_.data(), * __restrict az = az_.data();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
-        if (pa_.type[i] != 0) continue;
-        pa_.vx[i] += dt * ax_[i];
-        pa_.vz[i] += dt * az_[i];
+        const double fluid = type[i] == 0 ? dt : 0.0;
+        vx[i] += fluid * ax[i];
+        vz[i] += fluid * az[i];
     }
     if (paddle_) { // the paddle's v^{n+1}, at its positions r^n like everything else
         const double U = paddleVelocity(time_ + dt);
         for (int i : paddleIndex_)
-            pa_.vx[i] = U;
+            vx[i] = U;
     }
     densityRate();
+    const double* __restrict D = D_.data();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
-        if (pa_.type[i] != 0) continue;
-        pa_.rho[i] += dt * D_[i];
-        pa_.x[i] += dt * pa_.vx[i];
-        pa_.z[i] += dt * pa_.vz[i];
+        const double fluid = type[i] == 0 ? dt : 0.0;
+        rho[i] += fluid * D[i];
+        x[i] += fluid * vx[i];
+        z[i] += fluid * vz[i];
     }
 }
 

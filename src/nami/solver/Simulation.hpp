@@ -98,14 +98,14 @@ public:
     // Called when the state is written: the verlet integrator restarts its sequence with an
     // Euler step, as a run restarted from the written state must (it has no v^{n-1}).
     void markRestartPoint() { verletCount_ = 0; }
-    // Where the neighbour list was built from (empty: to be rebuilt from the positions), for
-    // the time folder; a restarted run restores it, so its list and every sum over
+    // Where the cell stencil was built from (empty: to be rebuilt from the positions), for
+    // the time folder; a restarted run restores it, so its stencil and every sum over
     // neighbours are the uninterrupted run's: restarts are bit-identical.
     NeighbourOrigin neighbourOrigin() const;
     // "" when restored, else what does not fit this state (for the caller's message).
     std::string restoreNeighbourOrigin(const NeighbourOrigin& origin);
-    // Frees the neighbour list while a time folder is written (the write's arrays take its
-    // place at the memory peak); the next pass rebuilds the very same list from the same
+    // Frees the cell stencil while a time folder is written (the write's arrays take its
+    // place at the memory peak); the next pass rebuilds the very same stencil from the same
     // build positions, so a run's results do not depend on when it writes.
     void releaseNeighbourList();
     // Largest fluid acceleration of the last force pass (it limits the next step).
@@ -137,8 +137,9 @@ private:
     InteractionParams prm_;
     DiffusionTerm diffusion_ = DiffusionTerm::None; // which density diffusion, if any
     Particles pa_;
-    NeighbourList nl_;
+    CellStencil stencil_;
     std::vector<double> ax_, az_, D_;
+    std::vector<double> wallPressure_; // updateWallPressure's scratch
     DensityRateFactors densityFactors_;
     ParticleFactors factors_;
     void densityRate();
@@ -156,8 +157,9 @@ private:
     double faceRest_ = 0;       // rest x of the paddle's front particles
     std::unique_ptr<ActiveAbsorption> absorber_;
     std::unique_ptr<VolumeCompensation> compensation_;
-    // Verlet list: neighbours within radius + skin, rebuilt when a particle has moved
-    // skin/2 since the last build; particles are sorted by (cell, id) at each rebuild.
+    // Verlet cells: each particle's candidates are the 3 x 3 cells (of side radius + skin)
+    // around it at the build positions, rebuilt when a particle has moved skin/2 since the
+    // last build; particles are sorted by (cell, id) at each rebuild.
     double skin_ = 0;
     bool listValid_ = false;
     bool listReleased_ = false; // valid, but its rows freed (releaseNeighbourList)

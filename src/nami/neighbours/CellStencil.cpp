@@ -1,0 +1,49 @@
+#include "nami/neighbours/CellStencil.hpp"
+
+#include "nami/neighbours/CellList.hpp"
+
+#include <stdexcept>
+
+namespace nami {
+
+void CellStencil::build(const std::vector<double>& x, const std::vector<double>& z,
+                        const std::vector<int>& type, double radius) {
+    CellList cells;
+    cells.build(x, z, cellSize(radius));
+    build(cells, x, z, type);
+}
+
+void CellStencil::build(const CellList& cells, const std::vector<double>& x,
+                        const std::vector<double>& z, const std::vector<int>& type) {
+    const long n = long(x.size());
+    cellRuns_.resize(std::size_t(cells.nx()) * std::size_t(cells.nz()));
+#pragma omp parallel for schedule(static)
+    for (int ix = 0; ix < cells.nx(); ++ix)
+        for (int iz = 0; iz < cells.nz(); ++iz) {
+            Runs& r = cellRuns_[std::size_t(cells.cellIndex(ix, iz))];
+            r.count = cells.stencilRuns(ix, iz, reach, r.first, r.last);
+        }
+    cellOf_.resize(std::size_t(n)), fluid_.resize(std::size_t(n));
+    long disordered = 0;
+#pragma omp parallel for schedule(static) reduction(+ : disordered)
+    for (long i = 0; i < n; ++i) {
+        const std::size_t k = std::size_t(i);
+        cellOf_[k] = cells.cellOf(x[k], z[k]);
+        fluid_[k] = type[k] == 0 ? 1.0 : 0.0;
+        disordered += i > 0 && cells.cellOf(x[k - 1], z[k - 1]) > cellOf_[k];
+    }
+    if (disordered)
+        throw std::logic_error("CellStencil::build: the particles are not in cell order");
+}
+
+std::size_t CellStencil::candidateCount() const {
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < cellOf_.size(); ++i) {
+        const Runs& r = runs(i);
+        for (int k = 0; k < r.count; ++k)
+            total += std::size_t(r.last[k] - r.first[k]);
+    }
+    return total;
+}
+
+} // namespace nami
