@@ -2,6 +2,7 @@
 
 #include "nami/dictionary/Lexer.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -83,6 +84,14 @@ private:
                                      "'{' opened here is never closed (missing '}')"));
     }
 
+    // The line a token ends on: a quoted string may span lines, and what follows it on its
+    // last line continues the entry (the writer puts it there).
+    static int lastLineOf(const Token& t) {
+        return t.line + (t.kind == Token::Kind::String
+                             ? int(std::count(t.text.begin(), t.text.end(), '\n'))
+                             : 0);
+    }
+
     void parseEntry(const std::vector<Token>& t, size_t& i, Dictionary& d, const fs::path& dir) {
         const Token& key = t[i++];
         auto entry = std::make_unique<Entry>();
@@ -98,7 +107,7 @@ private:
             return;
         }
         int depth = 0;
-        int lastLine = key.line;
+        int lastLine = lastLineOf(key);
         while (true) {
             if (i >= t.size())
                 throw InputError(located(key.fileName(), lastLine,
@@ -129,7 +138,7 @@ private:
                 --depth;
             }
             entry->tokens.push_back(v);
-            lastLine = v.line;
+            lastLine = lastLineOf(v);
             ++i;
         }
         expandMacros(*entry, d);
