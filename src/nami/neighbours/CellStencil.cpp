@@ -24,26 +24,18 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
             r.count = cells.stencilRuns(ix, iz, reach, r.first, r.last);
         }
     cellOf_.resize(std::size_t(n)), fluid_.resize(std::size_t(n));
-    long disordered = 0;
-#pragma omp parallel for schedule(static) reduction(+ : disordered)
+#pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
         const std::size_t k = std::size_t(i);
         cellOf_[k] = cells.cellOf(x[k], z[k]);
         fluid_[k] = type[k] == 0 ? 1.0 : 0.0;
-        disordered += i > 0 && cells.cellOf(x[k - 1], z[k - 1]) > cellOf_[k];
     }
+    long disordered = 0;
+#pragma omp parallel for schedule(static) reduction(+ : disordered)
+    for (long i = 1; i < n; ++i)
+        disordered += cellOf_[std::size_t(i - 1)] > cellOf_[std::size_t(i)];
     if (disordered)
         throw std::logic_error("CellStencil::build: the particles are not in cell order");
-}
-
-std::size_t CellStencil::candidateCount() const {
-    std::size_t total = 0;
-    for (std::size_t i = 0; i < cellOf_.size(); ++i) {
-        const Runs& r = runs(i);
-        for (int k = 0; k < r.count; ++k)
-            total += std::size_t(r.last[k] - r.first[k]);
-    }
-    return total;
 }
 
 } // namespace nami

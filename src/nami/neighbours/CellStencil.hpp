@@ -41,7 +41,6 @@ public:
     // 1 for a fluid particle, 0 for a wall's, per particle: the loops' weight for the
     // terms between fluid particles only (no branch on the type per candidate).
     const double* fluidWeight() const { return fluid_.data(); }
-    std::size_t candidateCount() const; // summed over the particles
     // Frees the memory; build() makes it again.
     void release() {
         std::vector<int>().swap(cellOf_);
