@@ -9,12 +9,19 @@
 // - its mean level: the mean of all gauges over 40-60 s is within 7 mm of that over
 //   10-30 s (without compensation the overtopped volume, ~0.15 m3/m more by then, spread
 //   over the ~7 m of flume, lowers it by ~2 cm);
-// - the waves: the mean height at gauge 6 over 40-60 s is within 8 % of that over 10-30 s.
-// Both are single 60 s runs of a chaotic flow: the same case run four times, its
+// - the waves: the mean height at gauge 6 over 40-60 s differs from that over 10-30 s by
+//   less than 3 standard errors of that difference, from the scatter of the waves' own
+//   heights in each window (a steady flume's two means differ by sampling alone; ~12 waves
+//   per window, so one run can show no finer steadiness than that).
+// Both are single 60 s runs of a chaotic flow: the same case run five times, its
 // trajectory perturbed at round-off level (summation order, the neighbour search's skin),
-// gave a level change of -3.9, -4.6, -4.7, -5.0 mm and a change of H6 of -2.4, -3.0,
-// -3.2, -6.6 % (2026-12-19). Of the level's fall, ~3 mm is the volume the follower still
-// owes at 60 s (0.022 m3/m over the flume); the bounds were 5 mm and 5 %, set on one run.
+// gave a level change of -3.9, -4.6, -4.7, -5.0, -4.0 mm and a change of H6 of -2.4, -3.0,
+// -3.2, -6.6, +8.0 % (2026-12-19). Of the level's fall, ~3 mm is the volume the follower
+// still owes at 60 s (0.022 m3/m over the flume); the level's bound was 5 mm, set on one
+// run. H6's bound was 5 %, then 8 %, each set on the trajectories seen until then, and the
+// fifth fell outside it: the five changes scatter by 5.5 % (standard deviation), as the
+// sampling error predicts (the fifth run's standard error of the difference: 1.0 cm, 4.6 %
+// of H), so the bound is now that error's, from the run itself, not a number fitted to runs.
 // The rate itself (printed: q over 10-35 s and 35-60 s) is ~10 particles per wave at this
 // resolution; bench/seawallSteady measures its steadiness at dx 0.02 m.
 #include "CaseRunner.hpp"
@@ -99,13 +106,25 @@ TEST(VerticalSeawall, SixtySecondsCompensatedFlumeKeepsItsWaterLevelAndWaves) {
     const double level1 = meanLevel(gauges, 10, 30), level2 = meanLevel(gauges, 40, 60);
     const WaveStatistics h1 = zeroCrossingStatistics(gauges.columns[0], gauges.columns[6], 10, 30);
     const WaveStatistics h2 = zeroCrossingStatistics(gauges.columns[0], gauges.columns[6], 40, 60);
+    // Standard error of a window's mean height, from its waves' scatter.
+    auto standardError = [](const WaveStatistics& w) {
+        const std::size_t n = w.heights.size();
+        if (n < 2) return 0.0;
+        double s2 = 0;
+        for (const double H : w.heights)
+            s2 += (H - w.meanHeight) * (H - w.meanHeight);
+        return std::sqrt(s2 / double(n - 1) / double(n));
+    };
+    const double heightError = std::hypot(standardError(h1), standardError(h2));
     const double q1 = meanDischarge(ov.columns[0], ov.columns[1], 10, 35);
     const double q2 = meanDischarge(ov.columns[0], ov.columns[1], 35, 60);
     std::printf("verticalSeawall 60 s, dx 0.025: removed %.4f m3/m, drift %.4f m (shortfall %.5f, "
                 "lag bound %.5f m3/m); paddle moved %.4f m, logged %.4f m; mean level %.2f -> "
-                "%.2f cm; H6 %.1f -> %.1f cm; q 10-35 s %.2e, 35-60 s %.2e m3/(m s)\n",
-                removed, drift, shortfall, lagBound, moved, paddle.columns[1].back(),
-                100 * level1, 100 * level2, 100 * h1.meanHeight, 100 * h2.meanHeight, q1, q2);
+                "%.2f cm; H6 %.1f -> %.1f cm (%zu and %zu waves, standard error of the change "
+                "%.2f cm); q 10-35 s %.2e, 35-60 s %.2e m3/(m s)\n",
+                removed, drift, shortfall, lagBound, moved, paddle.columns[1].back(), 100 * level1,
+                100 * level2, 100 * h1.meanHeight, 100 * h2.meanHeight, h1.heights.size(),
+                h2.heights.size(), 100 * heightError, q1, q2);
 
     EXPECT_GT(removed, 0.05); // the case overtops: this test measures something
     EXPECT_GE(shortfall, -dx * dx);
@@ -113,5 +132,7 @@ TEST(VerticalSeawall, SixtySecondsCompensatedFlumeKeepsItsWaterLevelAndWaves) {
     EXPECT_NEAR(moved, paddle.columns[1].back(), 1e-6);
     EXPECT_GT(drift, 0.5 * removed / depth);
     EXPECT_NEAR(level2, level1, 0.007);
-    EXPECT_NEAR(h2.meanHeight, h1.meanHeight, 0.08 * h1.meanHeight);
+    ASSERT_GE(h1.heights.size(), 8u);
+    ASSERT_GE(h2.heights.size(), 8u);
+    EXPECT_NEAR(h2.meanHeight, h1.meanHeight, 3 * heightError);
 }

@@ -61,6 +61,20 @@ inline Lanes maxLanes(Lanes a, Lanes b) {
     return a > b ? a : b;
 }
 
+inline double minLanes(double a, double b) {
+    return a < b ? a : b;
+}
+inline Lanes minLanes(Lanes a, Lanes b) {
+    return a < b ? a : b;
+}
+// The smallest lane.
+inline double smallestLane(Lanes x) {
+    double s = x[0];
+    for (int l = 1; l < laneCount; ++l)
+        s = s < x[l] ? s : x[l];
+    return s;
+}
+
 inline double sqrtLanes(double x) {
     return std::sqrt(x);
 }

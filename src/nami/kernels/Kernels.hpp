@@ -18,12 +18,17 @@
 namespace nami {
 
 // W(r) and gradFactor(r) of a kernel, for a double and for Lanes, from its templates
-// value(r) and grad(r) (plain overloads, so that W(0) means W(0.0)).
+// value(r), shape(r) and shapeScale() (plain overloads, so that W(0) means W(0.0)).
 template <class K> struct KernelEvaluation {
     double W(double r) const { return self().value(r); }
     Lanes W(Lanes r) const { return self().value(r); }
-    double gradFactor(double r) const { return self().grad(r); }
-    Lanes gradFactor(Lanes r) const { return self().grad(r); }
+    double gradFactor(double r) const { return self().gradShapeScale() * self().gradShape(r); }
+    Lanes gradFactor(Lanes r) const { return self().gradShapeScale() * self().gradShape(r); }
+    // gradFactor = gradShapeScale() * gradShape(r): the pair loops sum the shape and scale
+    // the sums once per particle (a multiplication less per pair).
+    double gradShape(double r) const { return self().shape(r); }
+    Lanes gradShape(Lanes r) const { return self().shape(r); }
+    double gradShapeScale() const { return self().shapeScale(); }
 
 private:
     const K& self() const { return static_cast<const K&>(*this); }
@@ -43,13 +48,14 @@ struct CubicSpline : KernelEvaluation<CubicSpline> {
         const T a = maxLanes(2 - q, splat<T>(0)), b = maxLanes(1 - q, splat<T>(0));
         return sigma * (0.25 * a * a * a - b * b * b);
     }
-    template <class T> T grad(T r) const {
+    // (dW/dr) / r = sigma / h * (3 (1 - q)+^2 - 0.75 (2 - q)+^2) / r, -> -3 sigma / h^2 as
+    // q -> 0.
+    double shapeScale() const { return sigma * invH; }
+    template <class T> T shape(T r) const {
         const T q = r * invH;
         const T a = maxLanes(2 - q, splat<T>(0)), b = maxLanes(1 - q, splat<T>(0));
-        const T dWdq = sigma * (3 * b * b - 0.75 * a * a);
-        // (dW/dq) / q -> -3 sigma as q -> 0
-        return select(r > 0, dWdq * invH / select(r > 0, r, splat<T>(1)),
-                      splat<T>(-3 * sigma * invH * invH));
+        return select(r > 0, (3 * b * b - 0.75 * a * a) / select(r > 0, r, splat<T>(1)),
+                      splat<T>(-3 * invH));
     }
 };
 
@@ -68,10 +74,11 @@ struct WendlandC2 : KernelEvaluation<WendlandC2> {
         const T a = maxLanes(1 - 0.5 * q, splat<T>(0));
         return sigma * a * a * a * a * (2 * q + 1);
     }
-    template <class T> T grad(T r) const {
-        // dW/dq = -5 q (1 - q/2)^3 sigma, so (dW/dr)/r = -5 sigma (1 - q/2)^3 / h^2: no 1/r.
+    // dW/dq = -5 q (1 - q/2)^3 sigma, so (dW/dr)/r = -5 sigma (1 - q/2)^3 / h^2: no 1/r.
+    double shapeScale() const { return gradScale; }
+    template <class T> T shape(T r) const {
         const T a = maxLanes(1 - 0.5 * r * invH, splat<T>(0));
-        return gradScale * a * a * a;
+        return a * a * a;
     }
 };
 
@@ -90,12 +97,15 @@ struct QuinticSpline : KernelEvaluation<QuinticSpline> {
         const T a2 = a * a, b2 = b * b, c2 = c * c;
         return sigma * (a2 * a2 * a - 6 * b2 * b2 * b + 15 * c2 * c2 * c);
     }
-    template <class T> T grad(T r) const {
+    // (dW/dr) / r = sigma / h * (-5 a^4 + 30 b^4 - 75 c^4) / r (0 at r = 0, where the
+    // gradient's r_ab vanishes anyway).
+    double shapeScale() const { return sigma * invH; }
+    template <class T> T shape(T r) const {
         T a, b, c;
         pieces(r, a, b, c);
         const T a2 = a * a, b2 = b * b, c2 = c * c;
         const T d = -5 * a2 * a2 + 30 * b2 * b2 - 75 * c2 * c2;
-        return select(r > 0, sigma * d * invH / select(r > 0, r, splat<T>(1)), splat<T>(0));
+        return select(r > 0, d / select(r > 0, r, splat<T>(1)), splat<T>(0));
     }
 
 private:

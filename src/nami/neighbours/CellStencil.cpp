@@ -23,6 +23,19 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
             Runs& r = cellRuns_[std::size_t(cells.cellIndex(ix, iz))];
             r.count = cells.stencilRuns(ix, iz, reach, r.first, r.last);
         }
+    // Fluid particles before each place in memory, to tell the cells with fluid in reach.
+    std::vector<int> fluidBefore(std::size_t(n) + 1, 0);
+    for (long i = 0; i < n; ++i)
+        fluidBefore[std::size_t(i) + 1] = fluidBefore[std::size_t(i)] + (type[std::size_t(i)] == 0);
+    cellHasFluid_.resize(cellRuns_.size());
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < long(cellRuns_.size()); ++c) {
+        const Runs& r = cellRuns_[std::size_t(c)];
+        int fluid = 0;
+        for (int k = 0; k < r.count; ++k)
+            fluid += fluidBefore[std::size_t(r.last[k])] - fluidBefore[std::size_t(r.first[k])];
+        cellHasFluid_[std::size_t(c)] = fluid > 0;
+    }
     cellOf_.resize(std::size_t(n)), fluid_.resize(std::size_t(n));
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {

@@ -37,6 +37,9 @@ public:
                const std::vector<int>& type);
     // The candidates of particle i (itself among them).
     const Runs& runs(std::size_t i) const { return cellRuns_[std::size_t(cellOf_[i])]; }
+    // Whether any fluid particle is among them (a wall particle without one, far from the
+    // water, has nothing to sum).
+    bool fluidAmong(std::size_t i) const { return cellHasFluid_[std::size_t(cellOf_[i])] != 0; }
     std::size_t size() const { return cellOf_.size(); }
     // 1 for a fluid particle, 0 for a wall's, per particle: the loops' weight for the
     // terms between fluid particles only (no branch on the type per candidate).
@@ -45,12 +48,14 @@ public:
     void release() {
         std::vector<int>().swap(cellOf_);
         std::vector<Runs>().swap(cellRuns_);
+        std::vector<char>().swap(cellHasFluid_);
         std::vector<double>().swap(fluid_);
     }
 
 private:
     std::vector<int> cellOf_;
     std::vector<Runs> cellRuns_;
+    std::vector<char> cellHasFluid_;
     std::vector<double> fluid_;
 };
 
@@ -60,8 +65,12 @@ private:
 // last full block, the part already visited weighted 0). With fewer than laneCount
 // particles in all, body(b, 1.0): one candidate, weight a double. The body is a generic
 // lambda; accumulate() adds its values to Lanes sums either way.
+// (Always inlined: called as a function, its body's sums go through memory; GCC's
+// heuristics left it out of line once the momentum pass grew by a few operations, and
+// that pass took 50 % longer.)
 template <class Body>
-inline void forEachCandidateBlock(const CellStencil::Runs& runs, int n, Body&& body) {
+[[gnu::always_inline]] inline void forEachCandidateBlock(const CellStencil::Runs& runs, int n,
+                                                         Body&& body) {
     for (int r = 0; r < runs.count; ++r) {
         const int j0 = runs.first[r], j1 = runs.last[r];
         if (n < laneCount) {
@@ -84,6 +93,13 @@ inline void accumulate(Lanes& sum, Lanes v) {
 }
 inline void accumulate(Lanes& sum, double v) {
     sum[0] += v;
+}
+// The lane-by-lane minimum, the same way.
+inline void keepSmallest(Lanes& smallest, Lanes v) {
+    smallest = minLanes(smallest, v);
+}
+inline void keepSmallest(Lanes& smallest, double v) {
+    smallest[0] = minLanes(smallest[0], v);
 }
 
 } // namespace nami

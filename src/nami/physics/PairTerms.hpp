@@ -9,16 +9,6 @@
 
 namespace nami {
 
-// Pressure term P_ab of  dv_a/dt = -sum_b m_b P_ab grad_a W_ab, from per-particle
-// p, 1/rho and p/rho^2 (precomputed: no division per pair); b's values a double or Lanes.
-template <MomentumForm M, class T>
-inline T pressureTerm(double pa, double invRhoA, double pOverRho2A, T pb, T invRhoB, T pOverRho2B) {
-    if constexpr (M == MomentumForm::EnergyConserving)
-        return (pa + pb) * invRhoA * invRhoB;
-    else
-        return pOverRho2A + pOverRho2B;
-}
-
 // Monaghan's artificial viscosity Pi_ab (zero for separating pairs).
 template <class T>
 inline T artificialViscosity(T vDotR, T r2, double h, T cMean, T rhoMean, double alpha,

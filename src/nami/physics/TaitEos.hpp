@@ -23,7 +23,9 @@ struct TaitEos {
         const double x = rho / rho0;
         return B * ((wholeGamma ? wholePower(x, wholeGamma) : std::pow(x, gamma)) - 1);
     }
-    double density(double p) const { return rho0 * std::pow(1 + p / B, 1 / gamma); }
+    double density(double p) const { // (p = 0, as at a dry wall particle: no power taken)
+        return p == 0 ? rho0 : rho0 * std::pow(1 + p / B, 1 / gamma);
+    }
     double soundSpeed(double rho) const {
         const double x = rho / rho0;
         return c0 * (wholeGamma ? wholePower(x, (wholeGamma - 1) / 2) : std::pow(x, 0.5 * (gamma - 1)));

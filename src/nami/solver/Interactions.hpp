@@ -59,6 +59,10 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
 #pragma omp parallel for schedule(guided, 16)
     for (int w = 0; w < n; ++w) {
         if (type[w] == 0) continue;
+        if (!cells.fluidAmong(std::size_t(w))) { // dry: as with no fluid within the kernel
+            newP[w] = 0;
+            continue;
+        }
         const double xw = x[w], zw = z[w];
         Lanes sumW{}, sumP{}, sumRx{}, sumRz{};
         forEachCandidateBlock(cells.runs(std::size_t(w)), n, [&](int b0, auto weight) {
@@ -86,17 +90,19 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
         if (type[w] != 0) pa.p[w] = newP[w], pa.rho[w] = prm.eos.density(newP[w]);
 }
 
-// Per-particle inputs of the pair loops, computed once per pass (O(N), not O(pairs)).
+// Per-particle inputs of the pair loops, computed once per pass (O(N), not O(pairs)):
+// volume m / rho, p / rho^2, c.
 struct ParticleFactors {
-    std::vector<double> invRho, pOverRho2, soundSpeed;
+    std::vector<double> volume, pOverRho2, soundSpeed;
     void update(const Particles& pa, const TaitEos& eos, bool needSoundSpeed) {
         const int n = int(pa.size());
-        invRho.resize(pa.size()), pOverRho2.resize(pa.size());
+        volume.resize(pa.size()), pOverRho2.resize(pa.size());
         if (needSoundSpeed) soundSpeed.resize(pa.size());
 #pragma omp parallel for schedule(static)
         for (int i = 0; i < n; ++i) {
-            invRho[i] = 1 / pa.rho[i];
-            pOverRho2[i] = pa.p[i] * invRho[i] * invRho[i];
+            const double invRho = 1 / pa.rho[i];
+            volume[i] = pa.m[i] * invRho;
+            pOverRho2[i] = pa.p[i] * invRho * invRho;
             if (needSoundSpeed) soundSpeed[i] = eos.soundSpeed(pa.rho[i]);
         }
     }
@@ -203,7 +209,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     const double* uRelease = releaseVx ? releaseVx->data() : vx;
     const double* wRelease = releaseVz ? releaseVz->data() : vz;
     const double *__restrict p = pa.p.data(), *__restrict m = pa.m.data();
-    const double *__restrict rho = pa.rho.data(), *__restrict invRho = f.invRho.data();
+    const double* __restrict rho = pa.rho.data(), * __restrict volume = f.volume.data();
     const double* __restrict pOverRho2 = f.pOverRho2.data();
     const double* __restrict c = f.soundSpeed.data();
     const int* __restrict type = pa.type.data();
@@ -214,6 +220,8 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     const double r0 = prm.contactRadius, r02 = r0 * r0, strength = prm.contactStrength;
     const double dampingRate = r0 > 0 ? 2 * std::sqrt(2 * strength / r0) : 0; // 2 sqrt2 c0/r0
     const double radius2 = kernel.radius() * kernel.radius();
+    const double scale = kernel.gradShapeScale();
+    constexpr double farAway = 1e300; // [m^2]
     double maxA2 = 0;
     long touched = 0;
 #pragma omp parallel for schedule(guided, 16) reduction(max : maxA2) reduction(+ : touched)
@@ -224,10 +232,12 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
             continue;
         }
         const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], pA = p[a], rhoA = rho[a];
-        const double invRhoA = invRho[a], pOverRho2A = pOverRho2[a];
+        const double pOverRho2A = pOverRho2[a];
         const double cA = Viscous ? c[a] : 0;
+        constexpr bool ec = M == MomentumForm::EnergyConserving;
+        // (sums of the kernel gradient's shape: scaled once at the end)
         Lanes sx{}, sz{}, bxx{}, bxz{}, bzz{}, gsx{}, gsz{};
-        Lanes nearWall{}; // > 0: some wall particle closer than the contact radius
+        Lanes nearestWall = splat<Lanes>(farAway); // the smallest r^2 to a wall particle
         const CellStencil::Runs& runs = cells.runs(std::size_t(a));
         // A particle with no fluid particle within its kernel is a drop in the air, at the
         // air's pressure: the tension its density may still carry (a drop keeps the
@@ -241,37 +251,47 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
             using T = decltype(weight);
             const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
             const T r2 = dx * dx + dz * dz;
-            const T F = kernel.gradFactor(sqrtLanes(r2)) * weight;
+            const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
             const T fluidB = loadLanes<T>(fluid + b0);
-            const T rhoB = loadLanes<T>(rho + b0), invRhoB = loadLanes<T>(invRho + b0);
-            T P = pressureTerm<M>(pOwn, invRhoA, pOverRho2Own, loadLanes<T>(p + b0), invRhoB,
-                                  loadLanes<T>(pOverRho2 + b0));
+            const T volumeB = loadLanes<T>(volume + b0); // m_b / rho_b
+            // m_b P_ab, P_ab the pressure term: (p_a + p_b) / (rho_a rho_b) in the paper's
+            // form (its 1 / rho_a applied to the sums at the end), p_a / rho_a^2 +
+            // p_b / rho_b^2 in Monaghan's (1992); + Pi_ab, the artificial viscosity.
+            T mP;
+            if constexpr (ec)
+                mP = (pOwn + loadLanes<T>(p + b0)) * volumeB;
+            else
+                mP = (pOverRho2Own + loadLanes<T>(pOverRho2 + b0)) * loadLanes<T>(m + b0);
             if constexpr (Viscous) { // fluid pairs only
                 const T vDotR =
                     (vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz;
-                P += fluidB * artificialViscosity(vDotR, r2, h, 0.5 * (cA + loadLanes<T>(c + b0)),
-                                                  0.5 * (rhoA + rhoB), alpha, beta);
+                const T Pi =
+                    artificialViscosity(vDotR, r2, h, 0.5 * (cA + loadLanes<T>(c + b0)),
+                                        0.5 * (rhoA + loadLanes<T>(rho + b0)), alpha, beta);
+                mP += fluidB * Pi * ((ec ? rhoA : 1.0) * loadLanes<T>(m + b0));
             }
-            const T s = loadLanes<T>(m + b0) * P * F;
+            const T s = mP * F;
             accumulate(sx, s * dx);
             accumulate(sz, s * dz);
             if constexpr (Gradient) { // fluid neighbours only
-                const T FV = F * fluidB * loadLanes<T>(m + b0) * invRhoB;
-                const T dRho = rhoB - rhoA;
+                const T FV = F * fluidB * volumeB;
+                const T dRho = loadLanes<T>(rho + b0) - rhoA;
                 accumulate(bxx, -FV * dx * dx), accumulate(bxz, -FV * dx * dz);
                 accumulate(bzz, -FV * dz * dz);
                 accumulate(gsx, dRho * FV * dx), accumulate(gsz, dRho * FV * dz);
             }
-            accumulate(nearWall, select(r2 < r02, (1 - fluidB) * weight, splat<T>(0)));
+            // (a fluid candidate, or one weighted 0, as far away)
+            keepSmallest(nearestWall, select(weight > 0, r2 + fluidB * farAway, splat<T>(farAway)));
         });
         if constexpr (Gradient) {
             DensityGradientSums grad;
-            grad.bxx = sumLanes(bxx), grad.bxz = sumLanes(bxz), grad.bzz = sumLanes(bzz);
-            grad.sx = sumLanes(gsx), grad.sz = sumLanes(gsz);
+            grad.bxx = scale * sumLanes(bxx), grad.bxz = scale * sumLanes(bxz);
+            grad.bzz = scale * sumLanes(bzz);
+            grad.sx = scale * sumLanes(gsx), grad.sz = scale * sumLanes(gsz);
             grad.solve(gx[a], gz[a]);
         }
         double cx = 0, cz = 0;
-        if (sumLanes(nearWall) > 0) {      // rare: only where a wall would leak
+        if (smallestLane(nearestWall) < r02) { // rare: only where a wall would leak
             double wallVx = 0, wallVz = 0; // summed velocities of the wall particles in contact
             int inContact = 0;
             for (int r = 0; r < runs.count; ++r)
@@ -292,8 +312,9 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                                     wRelease[a] - wallVz / inContact, cx, cz);
             }
         }
-        ax[a] = -sumLanes(sx) + cx + prm.g.x;
-        az[a] = -sumLanes(sz) + cz + prm.g.z;
+        const double sumScale = ec ? scale / rhoA : scale;
+        ax[a] = -sumScale * sumLanes(sx) + cx + prm.g.x;
+        az[a] = -sumScale * sumLanes(sz) + cz + prm.g.z;
         maxA2 = std::max(maxA2, ax[a] * ax[a] + az[a] * az[a]);
     }
     contacts += touched;
@@ -306,14 +327,17 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
 struct DensityRateFactors {
     std::vector<double> diffusionWeight, rhoOverC2;
     std::vector<double> gradRhoX, gradRhoZ; // renormalised density gradient (delta-SPH only)
-    void update(const Particles& pa, const TaitEos& eos) {
+    // rho / c^2 only with 'hydrostatic' (the Molteni-Colagrossi form's: a power per particle).
+    void update(const Particles& pa, const TaitEos& eos, bool hydrostatic = true) {
         const int n = int(pa.size());
-        diffusionWeight.resize(pa.size()), rhoOverC2.resize(pa.size());
+        diffusionWeight.resize(pa.size());
+        if (hydrostatic) rhoOverC2.resize(pa.size());
 #pragma omp parallel for schedule(static)
         for (int i = 0; i < n; ++i) {
+            diffusionWeight[i] = pa.type[i] == 0 ? pa.m[i] / pa.rho[i] : 0.0;
+            if (!hydrostatic) continue;
             const double c = eos.soundSpeed(pa.rho[i]);
             rhoOverC2[i] = pa.rho[i] / (c * c);
-            diffusionWeight[i] = pa.type[i] == 0 ? pa.m[i] / pa.rho[i] : 0.0;
         }
     }
 };
@@ -357,17 +381,16 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
         const double rhoOverC2A = Diffusion == DiffusionTerm::MolteniColagrossi ? rhoOverC2[a] : 0;
         const double gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
         const double gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
-        Lanes sum{}, fluidNeighbours{};
+        // (the sum of the kernel gradient's shape, scaled at the end; the fluid particles
+        // within the kernel, a itself among them)
+        Lanes sum{}, fluidWithin{};
         forEachCandidateBlock(cells.runs(std::size_t(a)), n, [&](int b0, auto weight) {
             using T = decltype(weight);
             const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
             const T r2 = dx * dx + dz * dz;
-            const T F = kernel.gradFactor(sqrtLanes(r2)) * weight;
-            const T notSelf =
-                select(splat<T>(b0) + laneIndex<T>() != splat<T>(a), splat<T>(1), splat<T>(0));
-            accumulate(fluidNeighbours,
-                       select(r2 < radius2, loadLanes<T>(fluid + b0) * weight, splat<T>(0)) *
-                           notSelf);
+            const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
+            accumulate(fluidWithin,
+                       select(r2 < radius2, loadLanes<T>(fluid + b0) * weight, splat<T>(0)));
             T term = loadLanes<T>(m + b0) *
                      ((vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz);
             if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
@@ -394,7 +417,7 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
         // A particle with no fluid particle within its kernel is a drop in the air: the
         // sum, over wall particles alone, says nothing of its volume (a drop hopping down
         // a dry slope drove it below 0.7 rho0), so it keeps the density it left with.
-        D[a] = sumLanes(fluidNeighbours) > 0 ? sumLanes(sum) : 0.0;
+        D[a] = sumLanes(fluidWithin) > 1 ? kernel.gradShapeScale() * sumLanes(sum) : 0.0;
     }
 }
 

@@ -269,9 +269,10 @@ void Simulation::densityRate() {
     const bool diffusion = diffusion_ != DiffusionTerm::None;
     // The two passes' per-particle factors are never needed at once: this pass borrows
     // the momentum pass's storage (16 bytes per particle less), each refills it first.
-    densityFactors_.diffusionWeight.swap(factors_.invRho);
+    densityFactors_.diffusionWeight.swap(factors_.volume);
     densityFactors_.rhoOverC2.swap(factors_.pOverRho2);
-    if (diffusion) densityFactors_.update(pa_, prm_.eos);
+    if (diffusion)
+        densityFactors_.update(pa_, prm_.eos, diffusion_ == DiffusionTerm::MolteniColagrossi);
     std::visit(
         [&](const auto& k) {
             using K = std::decay_t<decltype(k)>;
@@ -291,7 +292,7 @@ void Simulation::densityRate() {
             }
         },
         kernel_);
-    densityFactors_.diffusionWeight.swap(factors_.invRho);
+    densityFactors_.diffusionWeight.swap(factors_.volume);
     densityFactors_.rhoOverC2.swap(factors_.pOverRho2);
 }
 
