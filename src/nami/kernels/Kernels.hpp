@@ -17,13 +17,13 @@
 
 namespace nami {
 
-// W(r) and gradFactor(r) of a kernel, for a double and for Lanes, from its templates
-// value(r), shape(r) and shapeScale() (plain overloads, so that W(0) means W(0.0)).
+// W(r), gradFactor(r) and its shape of a kernel, from its templates value(r), shape(r)
+// and shapeScale() (plain overloads, so that W(0) means W(0.0)); W and the shape for a
+// double and for Lanes, gradFactor for a double (the pair loops take the shape).
 template <class K> struct KernelEvaluation {
     double W(double r) const { return self().value(r); }
     Lanes W(Lanes r) const { return self().value(r); }
     double gradFactor(double r) const { return self().gradShapeScale() * self().gradShape(r); }
-    Lanes gradFactor(Lanes r) const { return self().gradShapeScale() * self().gradShape(r); }
     // gradFactor = gradShapeScale() * gradShape(r): the pair loops sum the shape and scale
     // the sums once per particle (a multiplication less per pair).
     double gradShape(double r) const { return self().shape(r); }
