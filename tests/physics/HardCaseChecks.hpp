@@ -29,6 +29,7 @@ struct HardCaseCheck {
     std::size_t snapshots = 0, nonFinite = 0, throughWalls = 0; // particle-snapshots
     std::size_t intoWalls = 0; // particle-snapshots deeper than dx/2 inside a wall
     double maxPenetration = 0; // deepest any fluid particle got past a wall's surface [m]
+    double deepestTime = 0, deepestX = 0, deepestZ = 0; // where and when [s, m]
     std::size_t fluidStart = 0, fluidEnd = 0, overtopped = 0;
     double dx = 0, rho0gdx = 0;
     double worstNoise = 0, worstNoiseTime = 0, endNoise = 0; // RMS of the noise [Pa]
@@ -82,7 +83,9 @@ inline HardCaseCheck inspectRun(
             for (const Polygon& s : solids)
                 if (s.contains({pa.x[i], pa.z[i]}))
                     depth = std::max(depth, s.distanceToBoundary({pa.x[i], pa.z[i]}));
-            c.maxPenetration = std::max(c.maxPenetration, depth);
+            if (depth > c.maxPenetration)
+                c.maxPenetration = depth, c.deepestTime = times[k].time, c.deepestX = pa.x[i],
+                c.deepestZ = pa.z[i];
             if (depth > layers) ++c.throughWalls;
             if (depth > 0.5 * c.dx) ++c.intoWalls;
         }
@@ -112,14 +115,14 @@ inline HardCaseCheck inspectRun(
 
 inline void printCheck(const std::string& label, const HardCaseCheck& c) {
     std::printf("%s: to t = %g s, %zu snapshots; non-finite %zu, through a wall %zu, past a "
-                "wall's first layer %zu (deepest into a wall %.2f dx); ledger %zu = %zu + %zu overtopped; energy %.6g -> "
+                "wall's first layer %zu (deepest into a wall %.2f dx, at t = %g s, (%.3f, %.3f) "
+                "m); ledger %zu = %zu + %zu overtopped; energy %.6g -> "
                 "%.6g J/m (max %+.3g above the start); pressure noise RMS %.3g rho0 g dx at the "
                 "end, worst %.3g at t = %g s\n",
-                label.c_str(), c.endTime, c.snapshots, c.nonFinite, c.throughWalls,
-                c.intoWalls, c.maxPenetration / c.dx, c.fluidStart, c.fluidEnd, c.overtopped, c.energyStart,
-                c.energyEnd,
-                c.energyMax - c.energyStart, c.endNoise / c.rho0gdx, c.worstNoise / c.rho0gdx,
-                c.worstNoiseTime);
+                label.c_str(), c.endTime, c.snapshots, c.nonFinite, c.throughWalls, c.intoWalls,
+                c.maxPenetration / c.dx, c.deepestTime, c.deepestX, c.deepestZ, c.fluidStart,
+                c.fluidEnd, c.overtopped, c.energyStart, c.energyEnd, c.energyMax - c.energyStart,
+                c.endNoise / c.rho0gdx, c.worstNoise / c.rho0gdx, c.worstNoiseTime);
 }
 
 } // namespace test

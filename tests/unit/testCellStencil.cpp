@@ -1,6 +1,8 @@
 // The cell stencil and its eight-lane visits: every pair within the search radius is among
-// a particle's candidates exactly once, each candidate is taken exactly once (weight 1),
-// and the vectorised passes give the sums a plain loop over all pairs gives.
+// a particle's candidates exactly once, each candidate is taken exactly once (weight 1);
+// every pair is among exactly one of its two particles' later candidates, and the bands of
+// one phase write to separate particles; the vectorised passes give the sums a plain loop
+// over all pairs gives, the same to the last bit on any number of threads.
 #include "nami/kernels/Kernels.hpp"
 #include "nami/neighbours/CellList.hpp"
 #include "nami/neighbours/CellStencil.hpp"
@@ -8,6 +10,7 @@
 #include "nami/solver/Interactions.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,6 +37,29 @@ Particles scattered(int n, double w, double hgt, double radius, unsigned seed) {
     pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
     return pa;
 }
+
+// Water (c0 20 m/s, Tait) scattered as above, its stencil built with a skin as the solver's,
+// its pressures from the equation of state; setWallPressures gives the wall particles
+// pressures (and densities) that differ from one another, from their indices.
+struct ScatteredWater {
+    WendlandC2 kernel{2 * 0.01};
+    Particles pa;
+    InteractionParams prm;
+    CellStencil stencil;
+    ScatteredWater(int n, double w, double hgt, unsigned seed, double alpha) {
+        const double c0 = 20;
+        pa = scattered(n, w, hgt, kernel.radius() * 1.1, seed);
+        prm.eos = TaitEos(1000, c0, 7);
+        prm.alpha = alpha;
+        prm.diffusion = 0.1 * kernel.h * c0;
+        stencil.build(pa.x, pa.z, pa.type, kernel.radius() * 1.1);
+        updateFluidPressure(pa, prm.eos);
+    }
+    template <class WallPressure> void setWallPressures(WallPressure wallPressure) {
+        for (std::size_t i = 0; i < pa.size(); ++i)
+            if (!pa.isFluid(i)) pa.p[i] = wallPressure(i), pa.rho[i] = prm.eos.density(pa.p[i]);
+    }
+};
 } // namespace
 
 TEST(CellStencil, HoldsEveryPairWithinTheRadiusOnce) {
@@ -87,6 +113,110 @@ TEST(CellStencil, BlocksTakeEachCandidateOnce) {
                 for (int b = runs.first[r]; b < runs.last[r]; ++b)
                     expected[std::size_t(b)] = 1;
             EXPECT_EQ(taken, expected) << "particle " << a << " of " << n;
+        }
+    }
+}
+
+// Each pair of candidates is visited once, from the particle lower in memory: its later
+// blocks take (weight 1) only candidates after it, and between them every pair within
+// the radius once. Wide and tall domains, sets of 3 to 900 (the end of memory reached by
+// blocks of the last particles, and sets smaller than a block).
+TEST(CellStencil, LaterBlocksTakeEachPairOnce) {
+    const double radius = 0.04;
+    for (const auto& [n, w, hgt] : {std::tuple{3, 0.05, 0.05}, std::tuple{9, 0.1, 0.03},
+                                    std::tuple{500, 1.0, 0.2}, std::tuple{900, 0.3, 1.5}}) {
+        const Particles pa = scattered(n, w, hgt, radius, 17u + unsigned(n));
+        CellStencil stencil;
+        stencil.build(pa.x, pa.z, pa.type, radius);
+        std::vector<double> pairs(std::size_t(n) * std::size_t(n), 0.0);
+        for (int a = 0; a < n; ++a)
+            forEachLaterCandidateBlock(
+                stencil.runs(std::size_t(a)), a, n, [&](int b0, auto weight) {
+                    using T = decltype(weight);
+                    const T wt = weight;
+                    for (int l = 0; l < (std::is_same_v<T, double> ? 1 : laneCount); ++l) {
+                        ASSERT_LT(b0 + l, n) << "a block reads past the particles";
+                        double taken;
+                        if constexpr (std::is_same_v<T, double>)
+                            taken = wt;
+                        else
+                            taken = wt[l];
+                        if (taken == 0) continue;
+                        EXPECT_GT(b0 + l, a) << "a later block took a particle before its own";
+                        pairs[std::size_t(a) * std::size_t(n) + std::size_t(b0 + l)] += taken;
+                    }
+                });
+        for (int a = 0; a < n; ++a)
+            for (int b = a + 1; b < n; ++b) {
+                const double d = std::hypot(pa.x[a] - pa.x[b], pa.z[a] - pa.z[b]);
+                const double seen = pairs[std::size_t(a) * std::size_t(n) + std::size_t(b)];
+                if (d < radius)
+                    EXPECT_EQ(seen, 1.0) << "pair " << a << "-" << b << " at " << d;
+                else
+                    EXPECT_LE(seen, 1.0);
+            }
+    }
+}
+
+// The bands cover memory in order, and no two bands of one phase touch the same particle
+// with any lane of their blocks (taken or weighted 0): their sums can be written at once.
+// (Besides scattered sets, stripes: two lines of cells with 70 fluid particles each, then
+// one with a single particle at the top, whose blocks reach past the end of the line two
+// further on: a band must not end at such a line.)
+static Particles stripes(double radius) {
+    std::mt19937 random(29);
+    const double cell = CellStencil::cellSize(radius);
+    std::uniform_real_distribution<double> u(0, 1);
+    Particles pa;
+    for (int line = 0; line < 30; ++line)
+        for (int k = 0; k < (line % 3 == 2 ? 1 : 70); ++k)
+            pa.add((line + 0.5) * cell, line % 3 == 2 ? 0.199 : 0.2 * u(random), 0.1, 1000,
+                   ParticleType::Fluid);
+    CellList cells;
+    cells.build(pa.x, pa.z, cell);
+    pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
+    return pa;
+}
+
+TEST(CellStencil, BandsOfOnePhaseTouchSeparateParticles) {
+    const double radius = 0.04;
+    for (const auto& [n, w, hgt] :
+         {std::tuple{9, 0.1, 0.03}, std::tuple{2000, 2.0, 0.2}, std::tuple{1500, 0.3, 1.5},
+          std::tuple{3000, 1.0, 1.0}, std::tuple{0, 0.0, 0.0}}) {
+        const Particles pa =
+            n > 0 ? scattered(n, w, hgt, radius, 23u + unsigned(n)) : stripes(radius);
+        CellStencil stencil;
+        stencil.build(pa.x, pa.z, pa.type, radius);
+        const std::vector<int>& bands = stencil.bands();
+        ASSERT_GE(bands.size(), 2u);
+        EXPECT_EQ(bands.front(), 0);
+        EXPECT_EQ(bands.back(), int(pa.size()));
+        for (std::size_t k = 1; k < bands.size(); ++k)
+            EXPECT_LT(bands[k - 1], bands[k]);
+        if (pa.size() > 1000) {
+            EXPECT_GE(bands.size() - 1, 8u) << pa.size() << " particles";
+        }
+        const int count = int(pa.size());
+        for (int phase = 0; phase < 2; ++phase) {
+            std::vector<int> toucher(pa.size(), -1);
+            for (std::size_t k = std::size_t(phase); k + 1 < bands.size(); k += 2)
+                for (int a = bands[k]; a < bands[k + 1]; ++a) {
+                    auto touch = [&](int i) {
+                        ASSERT_LT(i, count);
+                        int& t = toucher[std::size_t(i)];
+                        EXPECT_TRUE(t == -1 || t == int(k))
+                            << "particle " << i << " touched by bands " << t << " and " << k;
+                        t = int(k);
+                    };
+                    touch(a);
+                    forEachLaterCandidateBlock(
+                        stencil.runs(std::size_t(a)), a, count, [&](int b0, auto weight) {
+                            const int lanes =
+                                std::is_same_v<decltype(weight), double> ? 1 : laneCount;
+                            for (int l = 0; l < lanes; ++l)
+                                touch(b0 + l);
+                        });
+                }
         }
     }
 }
@@ -155,4 +285,111 @@ TEST(CellStencil, PassesEqualAPlainSumOverAllPairs) {
                 worstA, scaleA, worstD, scaleD);
     EXPECT_LT(worstA, 1e-11 * scaleA);
     EXPECT_LT(worstD, 1e-11 * scaleD);
+}
+
+// Monaghan's momentum form, and the renormalised density gradient summed in the same pass
+// (delta-SPH), against plain sums over all pairs; then the delta-SPH density rate.
+TEST(CellStencil, MonaghanFormAndDensityGradientEqualAPlainSum) {
+    ScatteredWater water(700, 0.3, 0.25, 9u, 0.0);
+    water.setWallPressures([](std::size_t i) { return 40.0 * double(i % 5); });
+    Particles& pa = water.pa;
+    const WendlandC2& kernel = water.kernel;
+    const InteractionParams& prm = water.prm;
+    const CellStencil& stencil = water.stencil;
+    ParticleFactors factors;
+    factors.update(pa, prm.eos, false);
+    const std::size_t n = pa.size();
+    std::vector<double> ax(n), az(n), gx(n), gz(n), D(n);
+    long contacts = 0;
+    computeAcceleration<WendlandC2, MomentumForm::Monaghan, false, true>(
+        pa, stencil, kernel, prm, factors, ax, az, contacts, nullptr, nullptr, &gx, &gz);
+    DensityRateFactors df;
+    df.update(pa, prm.eos, false);
+    df.gradRhoX = gx, df.gradRhoZ = gz;
+    computeDensityRate<WendlandC2, DiffusionTerm::DeltaSPH>(pa, stencil, kernel, prm, df, D);
+
+    double worstA = 0, scaleA = 0, worstG = 0, scaleG = 0, worstD = 0, scaleD = 0;
+    std::vector<double> plainGx(n, 0), plainGz(n, 0);
+    for (std::size_t a = 0; a < n; ++a) {
+        if (!pa.isFluid(a)) continue;
+        double sx = 0, sz = 0;
+        DensityGradientSums g;
+        for (std::size_t b = 0; b < n; ++b) {
+            if (b == a) continue;
+            const double rx = pa.x[a] - pa.x[b], rz = pa.z[a] - pa.z[b];
+            const double F = kernel.gradFactor(std::hypot(rx, rz));
+            const double P = pa.p[a] / (pa.rho[a] * pa.rho[a]) + pa.p[b] / (pa.rho[b] * pa.rho[b]);
+            sx += pa.m[b] * P * F * rx, sz += pa.m[b] * P * F * rz;
+            if (!pa.isFluid(b)) continue;
+            const double FV = F * pa.m[b] / pa.rho[b];
+            g.bxx -= FV * rx * rx, g.bxz -= FV * rx * rz, g.bzz -= FV * rz * rz;
+            g.sx += (pa.rho[b] - pa.rho[a]) * FV * rx, g.sz += (pa.rho[b] - pa.rho[a]) * FV * rz;
+        }
+        g.solve(plainGx[a], plainGz[a]);
+        worstA =
+            std::max({worstA, std::abs(-sx + prm.g.x - ax[a]), std::abs(-sz + prm.g.z - az[a])});
+        scaleA = std::max({scaleA, std::abs(sx), std::abs(sz)});
+        worstG = std::max({worstG, std::abs(plainGx[a] - gx[a]), std::abs(plainGz[a] - gz[a])});
+        scaleG = std::max({scaleG, std::abs(plainGx[a]), std::abs(plainGz[a])});
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+        if (!pa.isFluid(a)) continue;
+        double d = 0;
+        for (std::size_t b = 0; b < n; ++b) {
+            if (b == a) continue;
+            const double rx = pa.x[a] - pa.x[b], rz = pa.z[a] - pa.z[b], r2 = rx * rx + rz * rz;
+            const double F = kernel.gradFactor(std::sqrt(r2));
+            double term = pa.m[b] * ((pa.vx[a] - pa.vx[b]) * rx + (pa.vz[a] - pa.vz[b]) * rz);
+            if (pa.isFluid(b)) {
+                const double psi = 2 * (pa.rho[b] - pa.rho[a]) + (plainGx[a] + plainGx[b]) * rx +
+                                   (plainGz[a] + plainGz[b]) * rz;
+                term -= prm.diffusion * psi * r2 / (r2 + 0.01 * kernel.h * kernel.h) * pa.m[b] /
+                        pa.rho[b];
+            }
+            d += term * F;
+        }
+        worstD = std::max(worstD, std::abs(d - D[a]));
+        scaleD = std::max(scaleD, std::abs(d));
+    }
+    std::printf("Monaghan form %.2e of %.2e m/s2, density gradient %.2e of %.2e kg/m4, delta-SPH "
+                "rate %.2e of %.2e kg/m3/s\n",
+                worstA, scaleA, worstG, scaleG, worstD, scaleD);
+    EXPECT_LT(worstA, 1e-11 * scaleA);
+    EXPECT_LT(worstG, 1e-9 * scaleG);
+    EXPECT_LT(worstD, 1e-9 * scaleD);
+}
+
+// The passes give the same sums to the last bit on 1, 2 and 3 threads (each pair's two
+// shares arrive at each particle in an order the thread count does not change).
+TEST(CellStencil, PassesDoNotDependOnTheThreadCount) {
+    ScatteredWater water(3000, 1.0, 0.5, 31u, 0.05);
+    const Particles& pa = water.pa;
+    const WendlandC2& kernel = water.kernel;
+    const InteractionParams& prm = water.prm;
+    const CellStencil& stencil = water.stencil;
+    const std::size_t n = pa.size();
+    auto sums = [&](int threads) {
+        omp_set_num_threads(threads);
+        ParticleFactors factors;
+        factors.update(pa, prm.eos, true);
+        std::vector<double> ax(n), az(n), gx(n), gz(n), D(n), Dmc(n);
+        long contacts = 0;
+        computeAcceleration<WendlandC2, MomentumForm::EnergyConserving, true, true>(
+            pa, stencil, kernel, prm, factors, ax, az, contacts, nullptr, nullptr, &gx, &gz);
+        DensityRateFactors df;
+        df.update(pa, prm.eos);
+        df.gradRhoX = gx, df.gradRhoZ = gz;
+        computeDensityRate<WendlandC2, DiffusionTerm::DeltaSPH>(pa, stencil, kernel, prm, df, D);
+        computeDensityRate<WendlandC2, DiffusionTerm::MolteniColagrossi>(pa, stencil, kernel, prm,
+                                                                         df, Dmc);
+        return std::vector<std::vector<double>>{ax, az, gx, gz, D, Dmc};
+    };
+    const int before = omp_get_max_threads();
+    const auto one = sums(1), two = sums(2), three = sums(3);
+    omp_set_num_threads(before);
+    ASSERT_GE(stencil.bands().size() - 1, 8u);
+    for (std::size_t k = 0; k < one.size(); ++k) {
+        EXPECT_EQ(one[k], two[k]) << "sum " << k;
+        EXPECT_EQ(one[k], three[k]) << "sum " << k;
+    }
 }

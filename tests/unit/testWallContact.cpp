@@ -143,6 +143,42 @@ TEST(WallContact, ThrowsNothingOffTheEndOfAWall) {
     EXPECT_GT(closest, 0.3 * dx);
 }
 
+// The pairs' summed push is turned onto the wall's outward normal with its size kept,
+// whatever its direction: beside a convex tip's last wall particle it may point along the
+// wall or into it (110 degrees from the normal under the flare's overhang at dx 0.04),
+// and the particle must still be pushed out. Moving away from the wall, no push.
+TEST(WallContact, TurnsThePushOntoTheWallNormalWhateverItsDirection) {
+    const double dx = 0.02;
+    const WendlandC2 kernel(2 * dx);
+    Particles pa;
+    for (int i = 0; i < 30; ++i) // a vertical wall, its surface x = 0 facing +x
+        for (int k = 0; k < 4; ++k)
+            pa.add(-(k + 0.5) * dx, (i + 0.5) * dx, 1000 * dx * dx, 1000, ParticleType::Wall);
+    pa.add(0.3 * dx, 15 * dx, 1000 * dx * dx, 1000, ParticleType::Fluid);
+    CellList cells;
+    cells.build(pa.x, pa.z, CellStencil::cellSize(kernel.radius()));
+    pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
+    CellStencil stencil;
+    stencil.build(pa.x, pa.z, pa.type, kernel.radius());
+    int a = 0;
+    while (!pa.isFluid(std::size_t(a)))
+        ++a;
+    const double pi = std::acos(-1.0);
+    for (double degrees : {0.0, 60.0, 110.0, 180.0}) {
+        const double size = 35.0, angle = degrees * pi / 180;
+        double cx = size * std::cos(angle), cz = size * std::sin(angle);
+        projectOnWallNormal(a, pa.x.data(), pa.z.data(), pa.type.data(), stencil, kernel, -0.5, 0.0,
+                            cx, cz); // approaching the wall
+        EXPECT_NEAR(cx, size, 1e-9 * size) << degrees << " degrees from the normal";
+        EXPECT_NEAR(cz, 0.0, 1e-9 * size) << degrees << " degrees from the normal";
+        cx = size * std::cos(angle), cz = size * std::sin(angle);
+        projectOnWallNormal(a, pa.x.data(), pa.z.data(), pa.type.data(), stencil, kernel, 0.5, 0.0,
+                            cx, cz); // leaving it
+        EXPECT_EQ(cx, 0.0);
+        EXPECT_EQ(cz, 0.0);
+    }
+}
+
 TEST(WallContact, ReadFromSphSchemes) {
     const double dx = 0.02;
     auto parse = [&](const std::string& text) {

@@ -15,6 +15,11 @@ namespace nami {
 constexpr int laneCount = 8;
 typedef double Lanes __attribute__((vector_size(laneCount * sizeof(double))));
 typedef long long LaneMask __attribute__((vector_size(laneCount * sizeof(long long))));
+// The same at any address of a double: for the loads and stores (a store through it may
+// alias doubles only, where one through memcpy may alias anything, the pass's pointers among
+// them, which the compiler then reloads after every store).
+typedef double UnalignedLanes
+    __attribute__((vector_size(laneCount * sizeof(double)), aligned(alignof(double))));
 
 // p[0 .. laneCount) (any alignment), or p[0] for a double.
 template <class T> inline T loadLanes(const double* p);
@@ -22,9 +27,15 @@ template <> inline double loadLanes<double>(const double* p) {
     return *p;
 }
 template <> inline Lanes loadLanes<Lanes>(const double* p) {
-    Lanes v{};
-    std::memcpy(&v, p, sizeof v);
-    return v;
+    return *reinterpret_cast<const UnalignedLanes*>(p);
+}
+
+// v into p[0 .. laneCount) (any alignment), or into p[0] for a double.
+inline void storeLanes(double* p, double v) {
+    *p = v;
+}
+inline void storeLanes(double* p, Lanes v) {
+    *reinterpret_cast<UnalignedLanes*>(p) = v;
 }
 
 // v in every lane.

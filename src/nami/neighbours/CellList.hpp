@@ -29,6 +29,10 @@ public:
     }
     // The same for the (2 reach + 1)^2 cells around it: at most 2 reach + 1 runs.
     int stencilRuns(int ix, int iz, int reach, int* first, int* last) const;
+    // Lines: the columns of cells (rows, where cells are numbered along a row first), each
+    // one range of consecutive entries of sorted(): line k is [lineStart(k), lineStart(k+1)).
+    int lineCount() const { return columnMajor_ ? nx_ : nz_; }
+    int lineStart(int k) const { return cellStart_[std::size_t(k * (columnMajor_ ? nz_ : nx_))]; }
 
 private:
     double x0_ = 0, z0_ = 0, invSize_ = 1;

@@ -2,6 +2,7 @@
 
 #include "nami/neighbours/CellList.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace nami {
@@ -49,6 +50,36 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
         disordered += cellOf_[std::size_t(i - 1)] > cellOf_[std::size_t(i)];
     if (disordered)
         throw std::logic_error("CellStencil::build: the particles are not in cell order");
+    buildBands(cells);
+}
+
+void CellStencil::buildBands(const CellList& cells) {
+    const int n = int(cellOf_.size()), lines = cells.lineCount();
+    // Particles with something to sum before each place in memory.
+    std::vector<int> activeBefore(std::size_t(n) + 1, 0);
+    for (int i = 0; i < n; ++i)
+        activeBefore[std::size_t(i) + 1] =
+            activeBefore[std::size_t(i)] +
+            (fluid_[std::size_t(i)] > 0 || cellHasFluid_[std::size_t(cellOf_[std::size_t(i)])]);
+    const int work = std::max(64, activeBefore[std::size_t(n)] / 64);
+    auto separates = [&](int firstLine, int endLine) { // see bands()
+        return endLine - firstLine >= 3 &&
+               cells.lineStart(endLine) - cells.lineStart(firstLine + 2) >= 8;
+    };
+    bands_.assign(1, 0);
+    int first = 0; // the open band's first line
+    for (int end = 1; end <= lines; ++end) {
+        const int start = cells.lineStart(first), stop = cells.lineStart(end);
+        if (separates(first, end) &&
+            activeBefore[std::size_t(stop)] - activeBefore[std::size_t(start)] >= work)
+            bands_.push_back(stop), first = end;
+    }
+    if (cells.lineStart(first) < n) { // the rest: a band of its own, or the last band's end
+        if (separates(first, lines) || bands_.size() == 1)
+            bands_.push_back(n);
+        else
+            bands_.back() = n;
+    }
 }
 
 } // namespace nami

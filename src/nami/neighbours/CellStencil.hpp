@@ -10,6 +10,13 @@
 // reads 0 beyond its support, so the extra candidates change no sum).
 // The runs, and the order in which a pass visits them, are a function of the build
 // positions and the order in memory alone, whatever the thread count.
+// Each pair is visited once, from its lower index (forEachLaterCandidateBlock: the
+// candidates after a particle in memory), both particles' shares summed there: half the pairs'
+// arithmetic. The shares of the later particle are added to memory, so particles are visited in
+// bands (consecutive lines of cells) in two phases, even bands then odd ones (forEachInBands): a
+// band writes to its own lines and the next band's first two, never to a band of its own
+// phase, and each particle's sum takes its terms in one fixed order whatever the thread
+// count.
 #include "nami/core/Lanes.hpp"
 
 #include <cstddef>
@@ -37,6 +44,12 @@ public:
                const std::vector<int>& type);
     // The candidates of particle i (itself among them).
     const Runs& runs(std::size_t i) const { return cellRuns_[std::size_t(cellOf_[i])]; }
+    // The bands: band k holds the particles [bands()[k], bands()[k + 1]). Each band spans
+    // at least three lines and holds at least eight particles beyond its first two lines
+    // (so that the blocks of a band's later runs, which may read up to seven particles past
+    // a run, stop short of the band after next), and about 1/64 of the particles with
+    // something to sum (fluid, and walls with fluid in reach).
+    const std::vector<int>& bands() const { return bands_; }
     // Whether any fluid particle is among them (a wall particle without one, far from the
     // water, has nothing to sum).
     bool fluidAmong(std::size_t i) const { return cellHasFluid_[std::size_t(cellOf_[i])] != 0; }
@@ -50,6 +63,7 @@ public:
         std::vector<Runs>().swap(cellRuns_);
         std::vector<char>().swap(cellHasFluid_);
         std::vector<double>().swap(fluid_);
+        std::vector<int>().swap(bands_);
     }
 
 private:
@@ -57,7 +71,59 @@ private:
     std::vector<Runs> cellRuns_;
     std::vector<char> cellHasFluid_;
     std::vector<double> fluid_;
+    std::vector<int> bands_;
+    void buildBands(const CellList& cells);
 };
+
+// Calls visit(i) for every particle i, band by band: the even bands (in parallel, each
+// band's particles in memory order by one thread), then the odd ones. Within a phase no
+// two bands touch the same particle's sums (see bands()), and each particle's terms
+// arrive in an order the thread count does not change.
+template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& visit) {
+    const std::vector<int>& bands = cells.bands();
+    const int count = int(bands.size()) - 1;
+#pragma omp parallel
+    for (int phase = 0; phase < 2; ++phase) {
+#pragma omp for schedule(dynamic, 1)
+        for (int k = phase; k < count; k += 2)
+            for (int i = bands[std::size_t(k)]; i < bands[std::size_t(k) + 1]; ++i)
+                visit(i);
+    } // (the loop's implicit barrier ends a phase)
+}
+
+// The weights of a block whose lanes from k on (lanesBefore: before k) are taken: 1 in
+// those lanes, 0 in the others, read from a table (one load, where comparing lane indices
+// took several operations per block).
+alignas(64) inline constexpr double laneWeightTable[3 * laneCount] = {
+    0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0};
+inline Lanes lanesFrom(int k) { // 0 <= k <= laneCount
+    return loadLanes<Lanes>(laneWeightTable + laneCount - k);
+}
+inline Lanes lanesBefore(int k) { // 0 <= k <= laneCount
+    return loadLanes<Lanes>(laneWeightTable + 2 * laneCount - k);
+}
+// The block from t0 with the candidates [j0, j1) taken.
+inline Lanes lanesBetween(int t0, int j0, int j1) {
+    const Lanes index = splat<Lanes>(t0) + laneIndex<Lanes>();
+    return select(index >= splat<Lanes>(j0) && index < splat<Lanes>(j1), splat<Lanes>(1),
+                  splat<Lanes>(0));
+}
+
+// Visits candidates [j0, j1) in whole blocks, body(b0, 1 in every lane), from j0 on;
+// returns where the rest begins (j1: none left). With fewer than laneCount particles in
+// all, each candidate alone: body(b, 1.0).
+template <class Body>
+[[gnu::always_inline]] inline int forEachWholeBlock(int j0, int j1, int n, Body& body) {
+    if (n < laneCount) {
+        for (int b = j0; b < j1; ++b)
+            body(b, 1.0);
+        return j1;
+    }
+    int b0 = j0;
+    for (; b0 + laneCount <= j1; b0 += laneCount)
+        body(b0, splat<Lanes>(1));
+    return b0;
+}
 
 // Visits one particle's candidates in blocks of laneCount consecutive particles:
 // body(b0, weight) with weight a Lanes: candidates b0 .. b0 + laneCount - 1, weight 1 in
@@ -73,20 +139,58 @@ template <class Body>
                                                          Body&& body) {
     for (int r = 0; r < runs.count; ++r) {
         const int j0 = runs.first[r], j1 = runs.last[r];
-        if (n < laneCount) {
-            for (int b = j0; b < j1; ++b)
-                body(b, 1.0);
+        const int b0 = forEachWholeBlock(j0, j1, n, body);
+        if (b0 == j1) continue;
+        if (j1 >= laneCount) {
+            body(j1 - laneCount, lanesFrom(b0 - (j1 - laneCount)));
             continue;
         }
-        int b0 = j0;
-        for (; b0 + laneCount <= j1; b0 += laneCount)
-            body(b0, splat<Lanes>(1));
-        if (b0 == j1) continue;
-        const int t0 = j1 - laneCount < 0 ? 0 : j1 - laneCount;
-        const Lanes index = splat<Lanes>(t0) + laneIndex<Lanes>();
-        body(t0, select(index >= splat<Lanes>(b0) && index < splat<Lanes>(j1), splat<Lanes>(1),
-                        splat<Lanes>(0)));
+        body(0, lanesBetween(0, b0, j1)); // (a run near the start of memory)
     }
+}
+// The same over the candidates after particle a in memory: the rest of its own run (from
+// a + 1) and the runs after it (the runs lie in memory order, a within one of them); a pair
+// of candidates is among exactly one of its two particles' later candidates. The body
+// writes to the candidates' sums too, so a run's last candidates are visited as a block
+// from the first not yet visited, the lanes past the run weighted 0: no block reaches back
+// before the run's start (into particles another band may be writing). At the end of
+// memory, where such a block would read past the particles, it is the last eight instead.
+template <class Body>
+[[gnu::always_inline]] inline void forEachLaterCandidateBlock(const CellStencil::Runs& runs, int a,
+                                                              int n, Body&& body) {
+    int own = 0;
+    while (runs.last[own] <= a)
+        ++own;
+    for (int r = own; r < runs.count; ++r) {
+        const int j0 = r == own ? a + 1 : runs.first[r], j1 = runs.last[r];
+        const int b0 = forEachWholeBlock(j0, j1, n, body);
+        if (b0 >= j1) continue;
+        if (b0 + laneCount <= n) {
+            body(b0, lanesBefore(j1 - b0));
+            continue;
+        }
+        body(n - laneCount, lanesBetween(n - laneCount, b0, j1));
+    }
+}
+// v added to (subtracted from) the sums at p[0 .. laneCount), or at p[0] for a double.
+inline void addTo(double* p, double v) {
+    *p += v;
+}
+inline void addTo(double* p, Lanes v) {
+    storeLanes(p, loadLanes<Lanes>(p) + v);
+}
+inline void subtractFrom(double* p, double v) {
+    *p -= v;
+}
+inline void subtractFrom(double* p, Lanes v) {
+    storeLanes(p, loadLanes<Lanes>(p) - v);
+}
+// The lane-by-lane minimum with the values at p, kept there.
+inline void keepSmallestAt(double* p, double v) {
+    *p = minLanes(*p, v);
+}
+inline void keepSmallestAt(double* p, Lanes v) {
+    storeLanes(p, minLanes(loadLanes<Lanes>(p), v));
 }
 inline void accumulate(Lanes& sum, Lanes v) {
     sum += v;

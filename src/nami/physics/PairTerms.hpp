@@ -29,11 +29,11 @@ inline T artificialViscosity(T vDotR, T r2, double h, T cMean, T rhoMean, double
 // into a wall particle's place, at a concave corner or as a thin sheet over a crest, feels
 // no pressure force from it and slips through the layers. In a settled flow no fluid
 // particle comes that close (the nearest lies ~dx from the wall's first layer).
-// The pass sums it over a particle's wall neighbours and keeps the sum's component along
-// the wall's normal only, only where it pushes outward and only while the particle is not
-// moving away from the wall (Interactions.hpp: projectOnWallNormal): it never pulls, it
-// does not hold water in the dips between wall particles, and it never throws a particle
-// off a corner.
+// The pass sums it over a particle's wall neighbours and turns the sum onto the wall's
+// outward normal, only while the particle is not moving away from the wall
+// (Interactions.hpp: projectOnWallNormal): it never pulls, it does not hold water in the
+// dips between wall particles, it never throws a particle off a corner, and it still
+// pushes a particle come up beside a convex tip's last wall particle.
 // Spring factor s (a = s (r_a - r_b)) and dashpot rate gamma [1/s]; 0 beyond r0.
 inline double wallContactFactor(double r2, double r0, double strength) {
     if (r2 >= r0 * r0 || r2 <= 0) return 0;

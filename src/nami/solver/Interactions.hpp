@@ -92,8 +92,13 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
 
 // Per-particle inputs of the pair loops, computed once per pass (O(N), not O(pairs)):
 // volume m / rho, p / rho^2, c.
+// The momentum pass's per-particle sums besides the acceleration's own: the smallest r^2 to a
+// wall particle, and the density gradient's (delta-SPH only); the pressure each particle
+// brings to its pairs.
 struct ParticleFactors {
     std::vector<double> volume, pOverRho2, soundSpeed;
+    std::vector<double> pairPressure, nearestWall;
+    std::vector<double> gradientSums[5]; // bxx, bxz, bzz, sx, sz (DensityGradientSums)
     void update(const Particles& pa, const TaitEos& eos, bool needSoundSpeed) {
         const int n = int(pa.size());
         volume.resize(pa.size()), pOverRho2.resize(pa.size());
@@ -108,18 +113,22 @@ struct ParticleFactors {
     }
 };
 
-// The wall-contact push (cx, cz) of fluid particle a, kept along the wall's outward normal
-// only, only if it points outward (the dashpot may brake a particle leaving the wall,
-// never pull it back), and only while the particle is not moving away from the wall
-// (relative velocity (ux, uz) . n <= 0): n = -grad sum_w W(r_aw), the gradient of the wall
-// particles' kernel sum, smooth along a wall (the kernel spans four of its particles).
+// The wall-contact push (cx, cz) of fluid particle a, turned onto the wall's outward normal
+// n = -grad sum_w W(r_aw) (the gradient of the wall particles' kernel sum, smooth along a
+// wall: the kernel spans four of its particles) with its size kept, and only while the
+// particle is not moving away from the wall (relative velocity (ux, uz) . n <= 0).
 // The pairs' radial pushes alone would leave wells between neighbouring wall particles
-// (0.2 dx deep) that hold a thin film on a gentle slope; without their tangential part a
-// film slides as on the smooth frictionless wall the boundary stands for. Released as the
-// particle leaves, the push only ever takes energy out: where the normal turns, at a
-// convex corner, a particle sliding past would otherwise be pushed along its own motion
-// on the way out (the flare's overhang at dx 0.01: a film at 3.5 m/s shot off the tip at
-// 6.7 m/s and went to 0.70 rho0, stopping the run).
+// (0.2 dx deep) that hold a thin film on a gentle slope; turned onto the normal, a film
+// slides as on the smooth frictionless wall the boundary stands for. Its size, not its
+// component along n: at a convex tip a particle can come up beside the last wall particle,
+// where that particle's push points along the wall or into it (the flare's overhang at
+// dx 0.04: a particle rising under the tip, 0.23 dx from the tip's particle, had its push
+// at 110 degrees to n; with the component, dropped as pointing inward, it got 0.52 dx into
+// the overhang). Released as the particle leaves, the push only ever takes energy out
+// (it is along n, the motion against n): where the normal turns, at a convex corner, a
+// particle sliding past would otherwise be pushed along its own motion on the way out (the
+// flare's overhang at dx 0.01: a film at 3.5 m/s shot off the tip at 6.7 m/s and went to
+// 0.70 rho0, stopping the run).
 template <class K>
 inline void projectOnWallNormal(int a, const double* x, const double* z, const int* type,
                                 const CellStencil& cells, const K& kernel, double ux, double uz,
@@ -134,10 +143,10 @@ inline void projectOnWallNormal(int a, const double* x, const double* z, const i
             nx -= F * dx, nz -= F * dz;
         }
     const double n2 = nx * nx + nz * nz;
-    const double along = n2 > 0 ? (cx * nx + cz * nz) / n2 : 0.0;
-    const bool push = along > 0 && ux * nx + uz * nz <= 0;
-    cx = push ? along * nx : 0.0;
-    cz = push ? along * nz : 0.0;
+    const double size = n2 > 0 ? std::sqrt((cx * cx + cz * cz) / n2) : 0.0; // |c| / |n|
+    const bool push = ux * nx + uz * nz <= 0;
+    cx = push ? size * nx : 0.0;
+    cz = push ? size * nz : 0.0;
 }
 
 // The renormalised density gradient of a fluid particle over its fluid neighbours
@@ -195,9 +204,13 @@ inline bool hasFluidNeighbour(int a, const CellStencil::Runs& runs, int n, const
 // With (gradRhoX, gradRhoZ) given, the same loop also sums each fluid particle's
 // renormalised density gradient (DensityGradientSums above) for the delta-SPH diffusion of the
 // density pass that follows at the same positions and densities: no pass of its own.
+// Each pair is visited once, from its lower index (CellStencil.hpp: forEachLaterCandidateBlock,
+// forEachInBands): the pair's force acts on both particles, equal and opposite in the paper's form
+// (m_a a_a = -m_b a_b), and is summed for a in registers and for b in ax, az; a wall particle
+// visits its later fluid neighbours for their share, its own sums are dropped.
 template <class K, MomentumForm M, bool Viscous, bool Gradient = false>
 double computeAcceleration(const Particles& pa, const CellStencil& cells, const K& kernel,
-                           const InteractionParams& prm, const ParticleFactors& f,
+                           const InteractionParams& prm, ParticleFactors& f,
                            std::vector<double>& ax, std::vector<double>& az, long& contacts,
                            const std::vector<double>* releaseVx = nullptr,
                            const std::vector<double>* releaseVz = nullptr,
@@ -214,84 +227,141 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     const double* __restrict c = f.soundSpeed.data();
     const int* __restrict type = pa.type.data();
     const double* __restrict fluid = cells.fluidWeight();
-    double* gx = Gradient ? gradRhoX->data() : nullptr;
-    double* gz = Gradient ? gradRhoZ->data() : nullptr;
+    constexpr bool ec = M == MomentumForm::EnergyConserving;
     const double h = kernel.h, alpha = prm.alpha, beta = prm.beta;
     const double r0 = prm.contactRadius, r02 = r0 * r0, strength = prm.contactStrength;
     const double dampingRate = r0 > 0 ? 2 * std::sqrt(2 * strength / r0) : 0; // 2 sqrt2 c0/r0
     const double radius2 = kernel.radius() * kernel.radius();
     const double scale = kernel.gradShapeScale();
     constexpr double farAway = 1e300; // [m^2]
+    f.pairPressure.resize(pa.size()), f.nearestWall.resize(pa.size());
+    if constexpr (Gradient)
+        for (std::vector<double>& sums : f.gradientSums)
+            sums.resize(pa.size());
+    double* __restrict pairP = f.pairPressure.data();
+    double* __restrict nearest = f.nearestWall.data(); // the smallest r^2 to a wall particle
+    double* __restrict sx = ax.data(); // (sums of the kernel gradient's shape times the pair's
+    double* __restrict sz = az.data(); // term: scaled once at the end)
+    double* __restrict gb[5] = {};
+    if constexpr (Gradient)
+        for (int k = 0; k < 5; ++k)
+            gb[k] = f.gradientSums[k].data();
+
+            // The pressure each particle brings to its pairs: p in the paper's form, p / rho^2 in
+            // Monaghan's (1992); 0 for a drop. A particle with no fluid particle within its kernel
+            // is a drop in the air, at the air's pressure: the tension its density may still carry
+            // (a drop keeps the density it left the water with: computeDensityRate) has nothing to
+            // pull on. Left in, it held such a drop to a wall: one at 0.83 rho0 (-53 kPa) slid
+            // along the vertical seawall's crest at dx 0.04, within its first layer, and was
+            // drawn 1.2 dx into the wall at its edge. (Its pairs with fluid particles lie beyond
+            // the kernel.)
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+        const bool drop =
+            type[a] == 0 && p[a] < 0 &&
+            !hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluid, radius2);
+        pairP[a] = drop ? 0.0 : ec ? p[a] : pOverRho2[a];
+        sx[a] = sz[a] = 0, nearest[a] = farAway;
+        if constexpr (Gradient)
+            for (int k = 0; k < 5; ++k)
+                gb[k][a] = 0;
+    }
+
+    forEachInBands(cells, [&](int a) {
+        const bool aFluid = type[a] == 0;
+        if (!aFluid && !cells.fluidAmong(std::size_t(a))) return;
+        const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], rhoA = rho[a];
+        const double pA = pairP[a], mA = m[a], volumeA = volume[a];
+        const double fluidA = aFluid ? 1.0 : 0.0;
+        const double cA = Viscous ? c[a] : 0;
+        Lanes sxA{}, szA{}, bxx{}, bxz{}, bzz{}, gsx{}, gsz{};
+        Lanes nearestA = splat<Lanes>(farAway);
+        forEachLaterCandidateBlock(
+            cells.runs(std::size_t(a)), a, n,
+            [=, &sxA, &szA, &bxx, &bxz, &bzz, &gsx, &gsz, &nearestA](int b0, auto weight)
+                [[gnu::always_inline]] {
+                    using T = decltype(weight);
+                    const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
+                    const T r2 = dx * dx + dz * dz;
+                    const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
+                    const T fluidB = loadLanes<T>(fluid + b0);
+                    // The pair's term for a (qA) and for b (qB), m P_ab with P_ab the pressure
+                    // term: (p_a + p_b) / (rho_a rho_b) in the paper's form (each particle's 1 /
+                    // rho applied to its sums at the end), p_a / rho_a^2 + p_b / rho_b^2 in
+                    // Monaghan's;
+                    // + Pi_ab, the artificial viscosity (fluid pairs only).
+                    const T P = pA + loadLanes<T>(pairP + b0);
+                    T qA, qB;
+                    if constexpr (ec)
+                        qA = P * loadLanes<T>(volume + b0), qB = P * volumeA;
+                    else
+                        qA = P * loadLanes<T>(m + b0), qB = P * mA;
+                    if constexpr (Viscous) {
+                        const T vDotR =
+                            (vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz;
+                        const T rhoB = loadLanes<T>(rho + b0), mB = loadLanes<T>(m + b0);
+                        const T Pi =
+                            (fluidA * fluidB) *
+                            artificialViscosity(vDotR, r2, h, 0.5 * (cA + loadLanes<T>(c + b0)),
+                                                0.5 * (rhoA + rhoB), alpha, beta);
+                        if constexpr (ec)
+                            qA += Pi * (rhoA * mB), qB += Pi * (rhoB * mA);
+                        else
+                            qA += Pi * mB, qB += Pi * mA;
+                    }
+                    const T sA = qA * F, sB = qB * F;
+                    accumulate(sxA, sA * dx);
+                    accumulate(szA, sA * dz);
+                    subtractFrom(sx + b0, sB * dx); // r_ba = -r_ab
+                    subtractFrom(sz + b0, sB * dz);
+                    if constexpr (Gradient) { // fluid pairs only; b's sums as a's with r_ba r_ba^T
+                        const T FVB = F * fluidB * loadLanes<T>(volume + b0),
+                                FVA = F * (fluidA * volumeA);
+                        const T dRho = loadLanes<T>(rho + b0) - rhoA;
+                        const T dxx = dx * dx, dxz = dx * dz, dzz = dz * dz;
+                        accumulate(bxx, -FVB * dxx), accumulate(bxz, -FVB * dxz),
+                            accumulate(bzz, -FVB * dzz);
+                        accumulate(gsx, dRho * FVB * dx), accumulate(gsz, dRho * FVB * dz);
+                        subtractFrom(gb[0] + b0, FVA * dxx), subtractFrom(gb[1] + b0, FVA * dxz);
+                        subtractFrom(gb[2] + b0, FVA * dzz);
+                        addTo(gb[3] + b0, dRho * FVA * dx), addTo(gb[4] + b0, dRho * FVA * dz);
+                    }
+                    if (aFluid) // (a fluid candidate, or one weighted 0, as far away)
+                        keepSmallest(nearestA,
+                                     select(weight > 0, r2 + fluidB * farAway, splat<T>(farAway)));
+                    else
+                        keepSmallestAt(nearest + b0, select(weight > 0, r2, splat<T>(farAway)));
+                });
+        if (!aFluid) return;
+        sx[a] += sumLanes(sxA), sz[a] += sumLanes(szA);
+        nearest[a] = minLanes(nearest[a], smallestLane(nearestA));
+        if constexpr (Gradient) {
+            gb[0][a] += sumLanes(bxx), gb[1][a] += sumLanes(bxz), gb[2][a] += sumLanes(bzz);
+            gb[3][a] += sumLanes(gsx), gb[4][a] += sumLanes(gsz);
+        }
+    });
+
+    double* gx = Gradient ? gradRhoX->data() : nullptr;
+    double* gz = Gradient ? gradRhoZ->data() : nullptr;
     double maxA2 = 0;
     long touched = 0;
-#pragma omp parallel for schedule(guided, 16) reduction(max : maxA2) reduction(+ : touched)
+#pragma omp parallel for schedule(static) reduction(max : maxA2) reduction(+ : touched)
     for (int a = 0; a < n; ++a) {
         if (type[a] != 0) {
-            ax[a] = az[a] = 0;
+            sx[a] = sz[a] = 0;                         // (sx, sz are ax, az)
             if constexpr (Gradient) gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
             continue;
         }
-        const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], pA = p[a], rhoA = rho[a];
-        const double pOverRho2A = pOverRho2[a];
-        const double cA = Viscous ? c[a] : 0;
-        constexpr bool ec = M == MomentumForm::EnergyConserving;
-        // (sums of the kernel gradient's shape: scaled once at the end)
-        Lanes sx{}, sz{}, bxx{}, bxz{}, bzz{}, gsx{}, gsz{};
-        Lanes nearestWall = splat<Lanes>(farAway); // the smallest r^2 to a wall particle
-        const CellStencil::Runs& runs = cells.runs(std::size_t(a));
-        // A particle with no fluid particle within its kernel is a drop in the air, at the
-        // air's pressure: the tension its density may still carry (a drop keeps the
-        // density it left the water with: computeDensityRate) has nothing to pull on.
-        // Left in, it held such a drop to a wall: one at 0.83 rho0 (-53 kPa) slid along
-        // the vertical seawall's crest at dx 0.04, within its first layer, and was drawn
-        // 1.2 dx into the wall at its edge.
-        const bool drop = pA < 0 && !hasFluidNeighbour(a, runs, n, x, z, fluid, radius2);
-        const double pOwn = drop ? 0.0 : pA, pOverRho2Own = drop ? 0.0 : pOverRho2A;
-        forEachCandidateBlock(runs, n, [&](int b0, auto weight) {
-            using T = decltype(weight);
-            const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
-            const T r2 = dx * dx + dz * dz;
-            const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
-            const T fluidB = loadLanes<T>(fluid + b0);
-            const T volumeB = loadLanes<T>(volume + b0); // m_b / rho_b
-            // m_b P_ab, P_ab the pressure term: (p_a + p_b) / (rho_a rho_b) in the paper's
-            // form (its 1 / rho_a applied to the sums at the end), p_a / rho_a^2 +
-            // p_b / rho_b^2 in Monaghan's (1992); + Pi_ab, the artificial viscosity.
-            T mP;
-            if constexpr (ec)
-                mP = (pOwn + loadLanes<T>(p + b0)) * volumeB;
-            else
-                mP = (pOverRho2Own + loadLanes<T>(pOverRho2 + b0)) * loadLanes<T>(m + b0);
-            if constexpr (Viscous) { // fluid pairs only
-                const T vDotR =
-                    (vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz;
-                const T Pi =
-                    artificialViscosity(vDotR, r2, h, 0.5 * (cA + loadLanes<T>(c + b0)),
-                                        0.5 * (rhoA + loadLanes<T>(rho + b0)), alpha, beta);
-                mP += fluidB * Pi * ((ec ? rhoA : 1.0) * loadLanes<T>(m + b0));
-            }
-            const T s = mP * F;
-            accumulate(sx, s * dx);
-            accumulate(sz, s * dz);
-            if constexpr (Gradient) { // fluid neighbours only
-                const T FV = F * fluidB * volumeB;
-                const T dRho = loadLanes<T>(rho + b0) - rhoA;
-                accumulate(bxx, -FV * dx * dx), accumulate(bxz, -FV * dx * dz);
-                accumulate(bzz, -FV * dz * dz);
-                accumulate(gsx, dRho * FV * dx), accumulate(gsz, dRho * FV * dz);
-            }
-            // (a fluid candidate, or one weighted 0, as far away)
-            keepSmallest(nearestWall, select(weight > 0, r2 + fluidB * farAway, splat<T>(farAway)));
-        });
         if constexpr (Gradient) {
             DensityGradientSums grad;
-            grad.bxx = scale * sumLanes(bxx), grad.bxz = scale * sumLanes(bxz);
-            grad.bzz = scale * sumLanes(bzz);
-            grad.sx = scale * sumLanes(gsx), grad.sz = scale * sumLanes(gsz);
+            grad.bxx = scale * gb[0][a], grad.bxz = scale * gb[1][a], grad.bzz = scale * gb[2][a];
+            grad.sx = scale * gb[3][a], grad.sz = scale * gb[4][a];
             grad.solve(gx[a], gz[a]);
         }
         double cx = 0, cz = 0;
-        if (smallestLane(nearestWall) < r02) { // rare: only where a wall would leak
+        if (nearest[a] < r02) { // rare: only where a wall would leak
+            const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a];
+            const CellStencil::Runs& runs = cells.runs(std::size_t(a));
             double wallVx = 0, wallVz = 0; // summed velocities of the wall particles in contact
             int inContact = 0;
             for (int r = 0; r < runs.count; ++r)
@@ -312,10 +382,10 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                                     wRelease[a] - wallVz / inContact, cx, cz);
             }
         }
-        const double sumScale = ec ? scale / rhoA : scale;
-        ax[a] = -sumScale * sumLanes(sx) + cx + prm.g.x;
-        az[a] = -sumScale * sumLanes(sz) + cz + prm.g.z;
-        maxA2 = std::max(maxA2, ax[a] * ax[a] + az[a] * az[a]);
+        const double sumScale = ec ? scale / rho[a] : scale;
+        sx[a] = -sumScale * sx[a] + cx + prm.g.x;
+        sz[a] = -sumScale * sz[a] + cz + prm.g.z;
+        maxA2 = std::max(maxA2, sx[a] * sx[a] + sz[a] * sz[a]);
     }
     contacts += touched;
     return std::sqrt(maxA2);
@@ -323,10 +393,11 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
 
 // Per-particle inputs of the density pass: the diffusion's weight m/rho (0 for walls: the
 // diffusion acts between fluid particles only), and rho / c^2 (the hydrostatic density
-// gradient is -g rho / c^2).
+// gradient is -g rho / c^2); and its count of fluid particles within each kernel.
 struct DensityRateFactors {
     std::vector<double> diffusionWeight, rhoOverC2;
     std::vector<double> gradRhoX, gradRhoZ; // renormalised density gradient (delta-SPH only)
+    std::vector<double> fluidWithin;
     // rho / c^2 only with 'hydrostatic' (the Molteni-Colagrossi form's: a power per particle).
     void update(const Particles& pa, const TaitEos& eos, bool hydrostatic = true) {
         const int n = int(pa.size());
@@ -349,11 +420,11 @@ struct DensityRateFactors {
 //   rho^H_b - rho^H_a = g (z_a - z_b) (rho/c^2)_mean,
 // exact to first order at any depth and antisymmetric in a, b (mass is conserved).
 // Each diffusion term is a separate instantiation, so the pure scheme's loop carries none
-// of it.
+// of it. Each pair is visited once, as in computeAcceleration: b's share summed in D.
 enum class DiffusionTerm { None, MolteniColagrossi, DeltaSPH };
 template <class K, DiffusionTerm Diffusion>
 void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& kernel,
-                        const InteractionParams& prm, const DensityRateFactors& f,
+                        const InteractionParams& prm, DensityRateFactors& f,
                         std::vector<double>& D) {
     const int n = int(pa.size());
     const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
@@ -371,54 +442,78 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     const double coefficient = prm.diffusion;
     const double eps2 = 0.01 * h * h;
     const double radius2 = kernel.radius() * kernel.radius();
-#pragma omp parallel for schedule(guided, 16)
-    for (int a = 0; a < n; ++a) {
-        if (type[a] != 0) {
-            D[a] = 0;
-            continue;
-        }
-        const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], rhoA = rho[a];
+    constexpr bool diffusion = Diffusion != DiffusionTerm::None;
+    f.fluidWithin.resize(pa.size());
+    // (the sums of the kernel gradient's shape times the pair's term, scaled at the end;
+    // the fluid particles within the kernel, a itself among them)
+    double* __restrict sum = D.data();
+    double* __restrict within = f.fluidWithin.data();
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a)
+        sum[a] = 0, within[a] = type[a] == 0 ? 1.0 : 0.0;
+
+    forEachInBands(cells, [&](int a) {
+        const bool aFluid = type[a] == 0;
+        if (!aFluid && !cells.fluidAmong(std::size_t(a))) return;
+        const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], rhoA = rho[a], mA = m[a];
+        const double weightA = diffusion ? diffusionWeight[a] : 0; // (0 for a wall)
         const double rhoOverC2A = Diffusion == DiffusionTerm::MolteniColagrossi ? rhoOverC2[a] : 0;
         const double gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
         const double gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
-        // (the sum of the kernel gradient's shape, scaled at the end; the fluid particles
-        // within the kernel, a itself among them)
-        Lanes sum{}, fluidWithin{};
-        forEachCandidateBlock(cells.runs(std::size_t(a)), n, [&](int b0, auto weight) {
-            using T = decltype(weight);
-            const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
-            const T r2 = dx * dx + dz * dz;
-            const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
-            accumulate(fluidWithin,
-                       select(r2 < radius2, loadLanes<T>(fluid + b0) * weight, splat<T>(0)));
-            T term = loadLanes<T>(m + b0) *
-                     ((vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz);
-            if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
-                // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
-                // et al. 2019), so a stratified column at rest is left alone:
-                //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b
-                // (the wall's weight 0 leaves walls out without a branch).
-                const T rhoHydroBA = halfG * dz * (rhoOverC2A + loadLanes<T>(rhoOverC2 + b0));
-                term -= twoCoefficient * (loadLanes<T>(rho + b0) - rhoA - rhoHydroBA) * r2 /
-                        (r2 + eps2) * loadLanes<T>(diffusionWeight + b0);
-            } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
-                // Antuono et al. (2010): the difference less its linear part, from both
-                // particles' renormalised gradients, so only what no linear field explains
-                // (particle-scale noise) is diffused:
-                //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
-                //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab.
-                const T psi = 2 * (loadLanes<T>(rho + b0) - rhoA) +
-                              (gxA + loadLanes<T>(gx + b0)) * dx +
-                              (gzA + loadLanes<T>(gz + b0)) * dz;
-                term -= coefficient * psi * r2 / (r2 + eps2) * loadLanes<T>(diffusionWeight + b0);
-            }
-            accumulate(sum, term * F);
-        });
-        // A particle with no fluid particle within its kernel is a drop in the air: the
-        // sum, over wall particles alone, says nothing of its volume (a drop hopping down
-        // a dry slope drove it below 0.7 rho0), so it keeps the density it left with.
-        D[a] = sumLanes(fluidWithin) > 1 ? kernel.gradShapeScale() * sumLanes(sum) : 0.0;
-    }
+        Lanes sumA{}, withinA{};
+        forEachLaterCandidateBlock(
+            cells.runs(std::size_t(a)), a, n,
+            [=, &sumA, &withinA](int b0, auto weight) [[gnu::always_inline]] {
+                using T = decltype(weight);
+                const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
+                const T r2 = dx * dx + dz * dz;
+                const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
+                const T inKernel = select(r2 < radius2, weight, splat<T>(0));
+                accumulate(withinA, inKernel * loadLanes<T>(fluid + b0));
+                if (aFluid) addTo(within + b0, inKernel);
+                // (v_a - v_b) . r_ab, the same for b: both differences change sign
+                const T vDotR =
+                    (vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz;
+                T termA = loadLanes<T>(m + b0) * vDotR, termB = mA * vDotR;
+                if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
+                    // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
+                    // et al. 2019), so a stratified column at rest is left alone:
+                    //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F)
+                    //   m_b/rho_b
+                    // (the wall's weight 0 leaves walls out without a branch); for b the
+                    // difference changes sign, F does not.
+                    const T rhoHydroBA = halfG * dz * (rhoOverC2A + loadLanes<T>(rhoOverC2 + b0));
+                    const T d = twoCoefficient * (loadLanes<T>(rho + b0) - rhoA - rhoHydroBA) * r2 /
+                                (r2 + eps2);
+                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
+                } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
+                    // Antuono et al. (2010): the difference less its linear part, from both
+                    // particles' renormalised gradients, so only what no linear field explains
+                    // (particle-scale noise) is diffused:
+                    //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
+                    //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab
+                    // (psi_ab = -psi_ba).
+                    const T psi = 2 * (loadLanes<T>(rho + b0) - rhoA) +
+                                  (gxA + loadLanes<T>(gx + b0)) * dx +
+                                  (gzA + loadLanes<T>(gz + b0)) * dz;
+                    const T d = coefficient * psi * r2 / (r2 + eps2);
+                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
+                }
+                accumulate(sumA, termA * F);
+                addTo(sum + b0, termB * F);
+            });
+        if (!aFluid) return;
+        sum[a] += sumLanes(sumA);
+        within[a] += sumLanes(withinA);
+    });
+
+    // A particle with no fluid particle within its kernel is a drop in the air: the sum,
+    // over wall particles alone, says nothing of its volume (a drop hopping down a dry slope
+    // drove it below 0.7 rho0), so it keeps the density it left with.
+    const double scale = kernel.gradShapeScale();
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a)
+        sum[a] = type[a] == 0 && within[a] > 1 ? scale * sum[a] : 0.0; // (sum is D)
 }
 
 } // namespace nami

@@ -271,6 +271,7 @@ void Simulation::densityRate() {
     // the momentum pass's storage (16 bytes per particle less), each refills it first.
     densityFactors_.diffusionWeight.swap(factors_.volume);
     densityFactors_.rhoOverC2.swap(factors_.pOverRho2);
+    densityFactors_.fluidWithin.swap(factors_.nearestWall);
     if (diffusion)
         densityFactors_.update(pa_, prm_.eos, diffusion_ == DiffusionTerm::MolteniColagrossi);
     std::visit(
@@ -294,6 +295,7 @@ void Simulation::densityRate() {
         kernel_);
     densityFactors_.diffusionWeight.swap(factors_.volume);
     densityFactors_.rhoOverC2.swap(factors_.pOverRho2);
+    densityFactors_.fluidWithin.swap(factors_.nearestWall);
 }
 
 void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference,
