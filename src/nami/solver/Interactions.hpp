@@ -243,18 +243,19 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     double* __restrict sx = ax.data(); // (sums of the kernel gradient's shape times the pair's
     double* __restrict sz = az.data(); // term: scaled once at the end)
     double* __restrict gb[5] = {};
-    if constexpr (Gradient)
+    if constexpr (Gradient) {
         for (int k = 0; k < 5; ++k)
             gb[k] = f.gradientSums[k].data();
+    }
 
-            // The pressure each particle brings to its pairs: p in the paper's form, p / rho^2 in
-            // Monaghan's (1992); 0 for a drop. A particle with no fluid particle within its kernel
-            // is a drop in the air, at the air's pressure: the tension its density may still carry
-            // (a drop keeps the density it left the water with: computeDensityRate) has nothing to
-            // pull on. Left in, it held such a drop to a wall: one at 0.83 rho0 (-53 kPa) slid
-            // along the vertical seawall's crest at dx 0.04, within its first layer, and was
-            // drawn 1.2 dx into the wall at its edge. (Its pairs with fluid particles lie beyond
-            // the kernel.)
+    // The pressure each particle brings to its pairs: p in the paper's form, p / rho^2 in
+    // Monaghan's (1992); 0 for a drop. A particle with no fluid particle within its kernel
+    // is a drop in the air, at the air's pressure: the tension its density may still carry
+    // (a drop keeps the density it left the water with: computeDensityRate) has nothing to
+    // pull on. Left in, it held such a drop to a wall: one at 0.83 rho0 (-53 kPa) slid
+    // along the vertical seawall's crest at dx 0.04, within its first layer, and was drawn
+    // 1.2 dx into the wall at its edge. (Its pairs with fluid particles lie beyond the
+    // kernel.)
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
         const bool drop =
@@ -286,10 +287,9 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                     const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
                     const T fluidB = loadLanes<T>(fluid + b0);
                     // The pair's term for a (qA) and for b (qB), m P_ab with P_ab the pressure
-                    // term: (p_a + p_b) / (rho_a rho_b) in the paper's form (each particle's 1 /
-                    // rho applied to its sums at the end), p_a / rho_a^2 + p_b / rho_b^2 in
-                    // Monaghan's;
-                    // + Pi_ab, the artificial viscosity (fluid pairs only).
+                    // term, (p_a + p_b) / (rho_a rho_b) in the paper's form (each particle's
+                    // 1 / rho applied to its sums at the end) or p_a / rho_a^2 + p_b / rho_b^2
+                    // in Monaghan's, plus Pi_ab, the artificial viscosity (fluid pairs only).
                     const T P = pA + loadLanes<T>(pairP + b0);
                     T qA, qB;
                     if constexpr (ec)
@@ -478,10 +478,9 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
                 if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
                     // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
                     // et al. 2019), so a stratified column at rest is left alone:
-                    //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F)
-                    //   m_b/rho_b
-                    // (the wall's weight 0 leaves walls out without a branch); for b the
-                    // difference changes sign, F does not.
+                    //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) V_b
+                    // (V_b = m_b/rho_b; the wall's weight 0 leaves walls out without a
+                    // branch); for b the difference changes sign, F does not.
                     const T rhoHydroBA = halfG * dz * (rhoOverC2A + loadLanes<T>(rhoOverC2 + b0));
                     const T d = twoCoefficient * (loadLanes<T>(rho + b0) - rhoA - rhoHydroBA) * r2 /
                                 (r2 + eps2);
