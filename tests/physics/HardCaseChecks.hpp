@@ -114,15 +114,19 @@ inline HardCaseCheck inspectRun(
 }
 
 inline void printCheck(const std::string& label, const HardCaseCheck& c) {
+    char where[96] = ""; // (none when no particle got past a wall's surface)
+    if (c.maxPenetration > 0)
+        std::snprintf(where, sizeof where, ", at t = %g s, (%.3f, %.3f) m", c.deepestTime,
+                      c.deepestX, c.deepestZ);
     std::printf("%s: to t = %g s, %zu snapshots; non-finite %zu, through a wall %zu, past a "
-                "wall's first layer %zu (deepest into a wall %.2f dx, at t = %g s, (%.3f, %.3f) "
-                "m); ledger %zu = %zu + %zu overtopped; energy %.6g -> "
+                "wall's first layer %zu (deepest into a wall %.2f dx%s); ledger %zu = %zu + %zu "
+                "overtopped; energy %.6g -> "
                 "%.6g J/m (max %+.3g above the start); pressure noise RMS %.3g rho0 g dx at the "
                 "end, worst %.3g at t = %g s\n",
                 label.c_str(), c.endTime, c.snapshots, c.nonFinite, c.throughWalls, c.intoWalls,
-                c.maxPenetration / c.dx, c.deepestTime, c.deepestX, c.deepestZ, c.fluidStart,
-                c.fluidEnd, c.overtopped, c.energyStart, c.energyEnd, c.energyMax - c.energyStart,
-                c.endNoise / c.rho0gdx, c.worstNoise / c.rho0gdx, c.worstNoiseTime);
+                c.maxPenetration / c.dx, where, c.fluidStart, c.fluidEnd, c.overtopped,
+                c.energyStart, c.energyEnd, c.energyMax - c.energyStart, c.endNoise / c.rho0gdx,
+                c.worstNoise / c.rho0gdx, c.worstNoiseTime);
 }
 
 } // namespace test
