@@ -13,6 +13,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <random>
 #include <type_traits>
@@ -219,6 +220,59 @@ TEST(CellStencil, BandsOfOnePhaseTouchSeparateParticles) {
                 }
         }
     }
+}
+
+// forEachInBands hands out every band once, never two neighbouring bands at the same time,
+// and an odd band only once both even bands beside it are done (what makes each particle's
+// terms arrive in one order, whatever the thread count). Checked from the order of the bands'
+// starts and ends on 1 to 4 threads, each band's visits made slow enough that the threads
+// overlap.
+TEST(CellStencil, BandsBesideEachOtherNeverRunAtOnce) {
+    const double radius = 0.04;
+    const Particles pa = scattered(6000, 4.0, 0.5, radius, 77u);
+    CellStencil stencil;
+    stencil.build(pa.x, pa.z, pa.type, radius);
+    const std::vector<int>& bands = stencil.bands();
+    const int count = int(bands.size()) - 1;
+    ASSERT_GE(count, 16);
+    std::vector<int> bandOf(pa.size());
+    for (int k = 0; k < count; ++k)
+        for (int i = bands[std::size_t(k)]; i < bands[std::size_t(k) + 1]; ++i)
+            bandOf[std::size_t(i)] = k;
+    const int before = omp_get_max_threads();
+    for (int threads = 1; threads <= 4; ++threads) {
+        omp_set_num_threads(threads);
+        std::atomic<long> clock{0};
+        std::vector<std::atomic<long>> began(static_cast<std::size_t>(count)),
+            ended(static_cast<std::size_t>(count));
+        std::vector<std::atomic<int>> visits(static_cast<std::size_t>(pa.size()));
+        for (auto& t : began)
+            t = -1;
+        for (auto& t : ended)
+            t = -1;
+        for (auto& v : visits)
+            v = 0;
+        forEachInBands(stencil, [&](int i) {
+            const std::size_t k = std::size_t(bandOf[std::size_t(i)]);
+            if (i == bands[k]) began[k] = clock++;
+            ++visits[std::size_t(i)];
+            volatile double slow = 0;
+            for (int s = 0; s < 2000; ++s)
+                slow = slow + std::sqrt(double(s));
+            if (i + 1 == bands[k + 1]) ended[k] = clock++;
+        });
+        for (std::size_t i = 0; i < pa.size(); ++i)
+            ASSERT_EQ(visits[i], 1) << "particle " << i << ", " << threads << " threads";
+        for (int k = 0; k + 1 < count; ++k) {
+            const std::size_t a = std::size_t(k), b = a + 1;
+            EXPECT_TRUE(ended[a] < began[b] || ended[b] < began[a])
+                << "bands " << k << " and " << k + 1 << " ran at once on " << threads << " threads";
+            const std::size_t odd = k % 2 ? a : b, even = k % 2 ? b : a;
+            EXPECT_LT(ended[even], began[odd]) << "odd band " << odd << " began before even band "
+                                               << even << " ended on " << threads << " threads";
+        }
+    }
+    omp_set_num_threads(before);
 }
 
 // The momentum and density passes (eight lanes at a time) against the same formulas summed

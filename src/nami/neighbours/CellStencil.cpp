@@ -80,6 +80,26 @@ void CellStencil::buildBands(const CellList& cells) {
         else
             bands_.back() = n;
     }
+    const int count = int(bands_.size()) - 1;
+    std::vector<double> bandWork(std::size_t(count), 0.0);
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < count; ++k)
+        for (int i = bands_[std::size_t(k)]; i < bands_[std::size_t(k) + 1]; ++i) {
+            const std::size_t c = std::size_t(cellOf_[std::size_t(i)]);
+            if (!(fluid_[std::size_t(i)] > 0 || cellHasFluid_[c])) continue;
+            // its blocks of later candidates (forEachLaterCandidateBlock), and one for the
+            // particle's own loads and sums
+            const Runs& r = cellRuns_[c];
+            double blocks = 1;
+            for (int l = 0; l < r.count; ++l)
+                if (r.last[l] > i + 1)
+                    blocks += (r.last[l] - std::max(r.first[l], i + 1) + laneCount - 1) / laneCount;
+            bandWork[std::size_t(k)] += blocks;
+        }
+    bandWorkBefore_.assign(std::size_t(count) + 1, 0.0);
+    for (int k = 0; k < count; ++k)
+        bandWorkBefore_[std::size_t(k) + 1] =
+            bandWorkBefore_[std::size_t(k)] + bandWork[std::size_t(k)];
 }
 
 } // namespace nami

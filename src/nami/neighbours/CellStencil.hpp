@@ -13,18 +13,32 @@
 // Each pair is visited once, from its lower index (forEachLaterCandidateBlock: the
 // candidates after a particle in memory), both particles' shares summed there: half the pairs'
 // arithmetic. The shares of the later particle are added to memory, so particles are visited in
-// bands (consecutive lines of cells) in two phases, even bands then odd ones (forEachInBands): a
-// band writes to its own lines and the next band's first two, never to a band of its own
-// phase, and each particle's sum takes its terms in one fixed order whatever the thread
-// count.
+// bands (consecutive lines of cells), an odd band after the even ones beside it, never two
+// neighbouring bands at once (forEachInBands): a band writes to its own lines and the next
+// band's first two, and each particle's sum takes its terms in one fixed order whatever the
+// thread count.
 #include "nami/core/Lanes.hpp"
 
+#include <atomic>
 #include <cstddef>
+#include <memory>
+#include <omp.h>
 #include <vector>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace nami {
 
 class CellList;
+
+// One turn of a spin-wait (tells the core it spins: the other hardware thread or, under a
+// hypervisor, the other guest gets the cycles).
+inline void spinPause() {
+#if defined(__x86_64__) || defined(__i386__)
+    _mm_pause();
+#endif
+}
 
 class CellStencil {
 public:
@@ -50,6 +64,10 @@ public:
     // a run, stop short of the band after next), and about 1/64 of the particles with
     // something to sum (fluid, and walls with fluid in reach).
     const std::vector<int>& bands() const { return bands_; }
+    // The estimated work of the bands before band k (bandWorkBefore()[k], k up to the band
+    // count): the blocks of later candidates of their particles with something to sum, and
+    // one per such particle.
+    const std::vector<double>& bandWorkBefore() const { return bandWorkBefore_; }
     // Whether any fluid particle is among them (a wall particle without one, far from the
     // water, has nothing to sum).
     bool fluidAmong(std::size_t i) const { return cellHasFluid_[std::size_t(cellOf_[i])] != 0; }
@@ -64,6 +82,7 @@ public:
         std::vector<char>().swap(cellHasFluid_);
         std::vector<double>().swap(fluid_);
         std::vector<int>().swap(bands_);
+        std::vector<double>().swap(bandWorkBefore_);
     }
 
 private:
@@ -72,23 +91,62 @@ private:
     std::vector<char> cellHasFluid_;
     std::vector<double> fluid_;
     std::vector<int> bands_;
+    std::vector<double> bandWorkBefore_;
     void buildBands(const CellList& cells);
 };
 
-// Calls visit(i) for every particle i, band by band: the even bands (in parallel, each
-// band's particles in memory order by one thread), then the odd ones. Within a phase no
-// two bands touch the same particle's sums (see bands()), and each particle's terms
-// arrive in an order the thread count does not change.
+// Calls visit(i) for every particle i, band by band, each band's particles in memory order
+// by one thread. Band k writes to its own particles and the first two lines of band k + 1
+// (see bands()), so two bands next to each other never run at once, and an odd band runs
+// after the even bands on both its sides: each particle's terms arrive in the same order
+// (its even band's, then its odd band's) whatever the thread count.
+// Each thread takes one stretch of consecutive bands of about equal estimated work
+// (bandWorkBefore()), so that its particles stay in its core's caches from pass to pass.
+// Within it: its last band first if that is even (the next thread's first band may wait for
+// it), then the even bands in order, each odd band k right after even band k + 3 (its two
+// neighbours done by then), and its first band last if that is odd (it waits for the
+// previous thread's last). A thread only ever waits for a band another thread takes first.
+// (Bands handed out one at a time, in two phases, even then odd: on two threads ~15 % of the
+// time in OpenMP's waits, and the particles moved from core to core at every pass.)
 template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& visit) {
     const std::vector<int>& bands = cells.bands();
+    const std::vector<double>& workBefore = cells.bandWorkBefore();
     const int count = int(bands.size()) - 1;
+    const std::unique_ptr<std::atomic<bool>[]> done(new std::atomic<bool>[std::size_t(count)]);
+    for (int k = 0; k < count; ++k)
+        done[std::size_t(k)].store(false, std::memory_order_relaxed);
+    auto run = [&](int k) {
+        for (int i = bands[std::size_t(k)]; i < bands[std::size_t(k) + 1]; ++i)
+            visit(i);
+        done[std::size_t(k)].store(true, std::memory_order_release);
+    };
+    auto waitFor = [&](int k) {
+        if (k < count)
+            while (!done[std::size_t(k)].load(std::memory_order_acquire))
+                spinPause();
+    };
+    auto runOdd = [&](int k) { waitFor(k - 1), waitFor(k + 1), run(k); };
 #pragma omp parallel
-    for (int phase = 0; phase < 2; ++phase) {
-#pragma omp for schedule(dynamic, 1)
-        for (int k = phase; k < count; k += 2)
-            for (int i = bands[std::size_t(k)]; i < bands[std::size_t(k) + 1]; ++i)
-                visit(i);
-    } // (the loop's implicit barrier ends a phase)
+    {
+        const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+        auto stretchStart = [&](int thread) { // the first band with thread's share before it
+            const double before = workBefore.back() * thread / threads;
+            int k = 0;
+            while (k < count && workBefore[std::size_t(k)] < before)
+                ++k;
+            return thread == 0 ? 0 : thread == threads ? count : k;
+        };
+        const int first = stretchStart(t), end = stretchStart(t + 1);
+        const int lastEven = end > first && (end - 1) % 2 == 0 ? end - 1 : -1;
+        const int lastOdd = first % 2 ? first : -1; // (none in an empty stretch: first == end)
+        if (lastEven >= 0) run(lastEven);
+        for (int even = first + first % 2; even < end + 4; even += 2) {
+            if (even < end && even != lastEven) run(even);
+            const int odd = even - 3;
+            if (odd >= first && odd < end && odd != lastOdd) runOdd(odd);
+        }
+        if (lastOdd >= 0 && lastOdd < end) runOdd(lastOdd);
+    }
 }
 
 // The weights of a block whose lanes from k on (lanesBefore: before k) are taken: 1 in
