@@ -26,18 +26,18 @@ void CellList::build(const std::vector<double>& x, const std::vector<double>& z,
     nz_ = int((*zmax - z0_) * invSize_) + 1;
     columnMajor_ = nz_ <= nx_;
     const int cells = nx_ * nz_;
-    std::vector<int> cellIndex(n);
-    cellStart_.assign(cells + 1, 0);
+    cellIndex_.resize(std::size_t(n));
+    cellStart_.assign(std::size_t(cells) + 1, 0);
     for (int i = 0; i < n; ++i) {
-        cellIndex[i] = cellOf(x[i], z[i]);
-        ++cellStart_[cellIndex[i] + 1];
+        cellIndex_[std::size_t(i)] = cellOf(x[std::size_t(i)], z[std::size_t(i)]);
+        ++cellStart_[std::size_t(cellIndex_[std::size_t(i)]) + 1];
     }
     for (int c = 0; c < cells; ++c)
-        cellStart_[c + 1] += cellStart_[c];
-    sorted_.resize(n);
-    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+        cellStart_[std::size_t(c) + 1] += cellStart_[std::size_t(c)];
+    sorted_.resize(std::size_t(n));
+    fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (int i = 0; i < n; ++i)
-        sorted_[fill[cellIndex[i]]++] = i;
+        sorted_[std::size_t(fill_[std::size_t(cellIndex_[std::size_t(i)])]++)] = i;
 }
 
 void CellList::cellCoords(double px, double pz, int& ix, int& iz) const {

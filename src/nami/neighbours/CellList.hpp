@@ -13,6 +13,11 @@ namespace nami {
 class CellList {
 public:
     void build(const std::vector<double>& x, const std::vector<double>& z, double cellSize);
+    // Frees the memory (a build reuses the last one's: no fresh pages at each rebuild).
+    void release() {
+        for (auto* v : {&cellStart_, &sorted_, &cellIndex_, &fill_})
+            std::vector<int>().swap(*v);
+    }
 
     int nx() const { return nx_; }
     int nz() const { return nz_; }
@@ -39,6 +44,7 @@ private:
     int nx_ = 0, nz_ = 0;
     bool columnMajor_ = true;
     std::vector<int> cellStart_, sorted_;
+    std::vector<int> cellIndex_, fill_; // build()'s scratch, kept for the next build
 };
 
 // NeighbourList: for each particle, the particles within 'radius' (compressed rows).

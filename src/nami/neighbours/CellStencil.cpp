@@ -25,7 +25,9 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
             r.count = cells.stencilRuns(ix, iz, reach, r.first, r.last);
         }
     // Fluid particles before each place in memory, to tell the cells with fluid in reach.
-    std::vector<int> fluidBefore(std::size_t(n) + 1, 0);
+    std::vector<int>& fluidBefore = countBefore_;
+    fluidBefore.resize(std::size_t(n) + 1);
+    fluidBefore[0] = 0;
     for (long i = 0; i < n; ++i)
         fluidBefore[std::size_t(i) + 1] = fluidBefore[std::size_t(i)] + (type[std::size_t(i)] == 0);
     cellHasFluid_.resize(cellRuns_.size());
@@ -56,7 +58,9 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
 void CellStencil::buildBands(const CellList& cells) {
     const int n = int(cellOf_.size()), lines = cells.lineCount();
     // Particles with something to sum before each place in memory.
-    std::vector<int> activeBefore(std::size_t(n) + 1, 0);
+    std::vector<int>& activeBefore = countBefore_; // (build() is done with it)
+    activeBefore.resize(std::size_t(n) + 1);
+    activeBefore[0] = 0;
     for (int i = 0; i < n; ++i)
         activeBefore[std::size_t(i) + 1] =
             activeBefore[std::size_t(i)] +

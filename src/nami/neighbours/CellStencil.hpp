@@ -83,6 +83,7 @@ public:
         std::vector<double>().swap(fluid_);
         std::vector<int>().swap(bands_);
         std::vector<double>().swap(bandWorkBefore_);
+        std::vector<int>().swap(countBefore_);
     }
 
 private:
@@ -92,6 +93,7 @@ private:
     std::vector<double> fluid_;
     std::vector<int> bands_;
     std::vector<double> bandWorkBefore_;
+    std::vector<int> countBefore_; // the builds' scratch, kept for the next build
     void buildBands(const CellList& cells);
 };
 

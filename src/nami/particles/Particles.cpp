@@ -27,17 +27,15 @@ std::size_t Particles::count(ParticleType t) const {
 
 
 void Particles::permute(const std::vector<std::size_t>& order) {
-    { // (each scratch freed before the next: one array's worth of memory at a time)
-        std::vector<double> d;
-        for (auto* v : {&x, &z, &vx, &vz, &rho, &p, &m})
-            reorder(*v, order, d);
-    }
-    {
-        std::vector<int> t;
-        reorder(type, order, t);
-    }
-    std::vector<std::int64_t> i;
-    reorder(id, order, i);
+    PermuteScratch scratch;
+    permute(order, scratch);
+}
+
+void Particles::permute(const std::vector<std::size_t>& order, PermuteScratch& scratch) {
+    for (auto* v : {&x, &z, &vx, &vz, &rho, &p, &m})
+        reorder(*v, order, scratch.reals);
+    reorder(type, order, scratch.ints);
+    reorder(id, order, scratch.ids);
 }
 
 std::vector<std::size_t> Particles::idOrder() const {

@@ -13,6 +13,21 @@ enum class ParticleType : int {
     Paddle = 2, // moving boundary particle (wavemaker)
 };
 
+// The scratch arrays of a reordering, kept by a caller that reorders often (the solver, at
+// every rebuild of its cells): a fresh block of 64 kB or more comes from the system
+// (MemoryPolicy) as fresh pages, and their page faults run serially (dam break, 24,032
+// particles, 2 threads: 131,695 page faults in 3,617 steps, nearly all at the rebuilds).
+struct PermuteScratch {
+    std::vector<double> reals;
+    std::vector<int> ints;
+    std::vector<std::int64_t> ids;
+    void release() {
+        std::vector<double>().swap(reals);
+        std::vector<int>().swap(ints);
+        std::vector<std::int64_t>().swap(ids);
+    }
+};
+
 struct Particles {
     std::vector<double> x, z;   // position [m]
     std::vector<double> vx, vz; // velocity [m/s]
@@ -31,6 +46,8 @@ struct Particles {
     // Reorders every array by 'order' (new index k holds old particle order[k]); an
     // order listing only some particles keeps just those (compaction).
     void permute(const std::vector<std::size_t>& order);
+    // The same through scratch arrays the caller keeps (see PermuteScratch).
+    void permute(const std::vector<std::size_t>& order, PermuteScratch& scratch);
     // The indices in ascending id order: the order of the particle files a time folder
     // holds, whatever the order in memory.
     std::vector<std::size_t> idOrder() const;

@@ -67,9 +67,10 @@ void Simulation::refreshNeighbours() {
 // sums as this one.
 void Simulation::buildNeighbours() {
     const double radius = kernelRadius(kernel_) + skin_;
-    CellList cells;
+    CellList& cells = cells_;
     cells.build(xBuild_, zBuild_, CellStencil::cellSize(radius));
-    std::vector<std::size_t> order(cells.sorted().begin(), cells.sorted().end());
+    std::vector<std::size_t>& order = order_;
+    order.assign(cells.sorted().begin(), cells.sorted().end());
     {
         const auto& cs = cells.cellStart();
         const int nCells = int(cs.size()) - 1;
@@ -79,17 +80,14 @@ void Simulation::buildNeighbours() {
             std::sort(order.begin() + cs[c], order.begin() + cs[c + 1],
                       [id](std::size_t a, std::size_t b) { return id[a] < id[b]; });
     }
-    pa_.permute(order);
-    std::vector<double> scratch;
+    pa_.permute(order, permuteScratch_);
     auto apply = [&](std::vector<double>& v) {
-        if (v.size() == order.size()) reorder(v, order, scratch);
+        if (v.size() == order.size()) reorder(v, order, permuteScratch_.reals);
     };
     // Everything kept per particle, so that a rebuild may come at any pass of a step.
     apply(vx0_), apply(vz0_), apply(rho0_), apply(x0_), apply(z0_);
     apply(ax_), apply(az_), apply(D_);
     apply(xBuild_), apply(zBuild_);
-    std::vector<std::size_t>().swap(order);
-    std::vector<double>().swap(scratch);
     indexPaddle();
     stencil_.build(cells, xBuild_, zBuild_, pa_.type); // (the same cells, now in order)
     listValid_ = true;
@@ -108,6 +106,9 @@ NeighbourOrigin Simulation::neighbourOrigin() const {
 void Simulation::releaseNeighbourList() {
     if (!listValid_) return;
     stencil_.release();
+    cells_.release();
+    std::vector<std::size_t>().swap(order_);
+    permuteScratch_.release();
     listReleased_ = true;
 }
 
@@ -153,10 +154,9 @@ void Simulation::removeMarked(const std::vector<char>& marks) {
 }
 
 void Simulation::compact(const std::vector<std::size_t>& keep) {
-    pa_.permute(keep); // a permutation onto a subset: compaction
-    std::vector<double> scratch;
+    pa_.permute(keep, permuteScratch_); // a permutation onto a subset: compaction
     auto apply = [&](std::vector<double>& v) {
-        if (!v.empty()) reorder(v, keep, scratch);
+        if (!v.empty()) reorder(v, keep, permuteScratch_.reals);
     };
     apply(vx0_), apply(vz0_), apply(rho0_), apply(ax_), apply(az_), apply(D_);
     indexPaddle();
