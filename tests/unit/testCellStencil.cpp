@@ -275,6 +275,43 @@ TEST(CellStencil, BandsBesideEachOtherNeverRunAtOnce) {
     omp_set_num_threads(before);
 }
 
+// The per-particle loops' ranges: on each thread count they cover the particles once, in
+// order, and each thread's is the particles of the bands it takes in forEachInBands (its
+// stretch); without a stencil for these particles, equal chunks.
+TEST(CellStencil, ParticleRangesAreTheThreadsStretches) {
+    const double radius = 0.04;
+    const Particles pa = scattered(6000, 4.0, 0.5, radius, 78u);
+    CellStencil stencil;
+    stencil.build(pa.x, pa.z, pa.type, radius);
+    const int n = int(pa.size());
+    const std::vector<int>& bands = stencil.bands();
+    for (int threads = 1; threads <= 4; ++threads) {
+        int next = 0;
+        for (int t = 0; t < threads; ++t) {
+            const auto [begin, end] = particleRange(&stencil, n, t, threads);
+            const auto [first, last] = stencil.stretch(t, threads);
+            EXPECT_EQ(begin, next) << t << " of " << threads;
+            EXPECT_EQ(begin, bands[std::size_t(first)]);
+            EXPECT_EQ(end, bands[std::size_t(last)]);
+            next = end;
+        }
+        EXPECT_EQ(next, n) << threads << " threads";
+        const auto [begin, end] = particleRange(&stencil, n - 1, threads - 1, threads);
+        EXPECT_EQ(end, n - 1) << "a stencil of other particles: equal chunks";
+        EXPECT_EQ(begin, int(long(n - 1) * (threads - 1) / threads));
+    }
+    // The stretches share out the estimated work: on two threads each within one band of half.
+    const auto [first, end] = stencil.stretch(0, 2);
+    EXPECT_EQ(first, 0);
+    const std::vector<double>& work = stencil.bandWorkBefore();
+    const double half = 0.5 * work.back();
+    EXPECT_LE(std::fabs(work[std::size_t(end)] - half),
+              0.5 * (work[std::size_t(end) + 1] - work[std::size_t(end) - 1]));
+    std::vector<int> visits(pa.size(), 0);
+    forEachParticle(&stencil, n, [&](int i) { ++visits[std::size_t(i)]; });
+    EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), n);
+}
+
 // The momentum and density passes (eight lanes at a time) against the same formulas summed
 // pair by pair over all particles: the paper's momentum equation and continuity,
 // Molteni-Colagrossi diffusion, artificial viscosity.

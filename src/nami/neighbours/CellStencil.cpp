@@ -55,6 +55,23 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
     buildBands(cells);
 }
 
+CellStencil::Stretch CellStencil::stretch(int t, int threads) const {
+    const int count = int(bands_.size()) - 1;
+    auto start = [&](int thread) { // the band boundary nearest thread's share of the work
+        if (thread == 0) return 0;
+        if (thread == threads) return count;
+        const double before = bandWorkBefore_.back() * thread / threads;
+        int k = 0;
+        while (k < count && bandWorkBefore_[std::size_t(k)] < before)
+            ++k;
+        if (k > 0 &&
+            before - bandWorkBefore_[std::size_t(k) - 1] < bandWorkBefore_[std::size_t(k)] - before)
+            --k;
+        return k;
+    };
+    return {start(t), start(t + 1)};
+}
+
 void CellStencil::buildBands(const CellList& cells) {
     const int n = int(cellOf_.size()), lines = cells.lineCount();
     // Particles with something to sum before each place in memory.

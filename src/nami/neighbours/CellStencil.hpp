@@ -68,6 +68,12 @@ public:
     // count): the blocks of later candidates of their particles with something to sum, and
     // one per such particle.
     const std::vector<double>& bandWorkBefore() const { return bandWorkBefore_; }
+    // The bands [first, end) thread t of 'threads' takes in forEachInBands: consecutive bands
+    // of about equal estimated work, split at the band boundaries nearest to equal shares.
+    struct Stretch {
+        int first, end;
+    };
+    Stretch stretch(int t, int threads) const;
     // Whether any fluid particle is among them (a wall particle without one, far from the
     // water, has nothing to sum).
     bool fluidAmong(std::size_t i) const { return cellHasFluid_[std::size_t(cellOf_[i])] != 0; }
@@ -103,7 +109,8 @@ private:
 // after the even bands on both its sides: each particle's terms arrive in the same order
 // (its even band's, then its odd band's) whatever the thread count.
 // Each thread takes one stretch of consecutive bands of about equal estimated work
-// (bandWorkBefore()), so that its particles stay in its core's caches from pass to pass.
+// (bandWorkBefore(); split at the band boundaries nearest to equal shares), so that its
+// particles stay in its core's caches from pass to pass.
 // Within it: its last band first if that is even (the next thread's first band may wait for
 // it), then the even bands in order, each odd band k right after even band k + 3 (its two
 // neighbours done by then), and its first band last if that is odd (it waits for the
@@ -112,7 +119,6 @@ private:
 // time in OpenMP's waits, and the particles moved from core to core at every pass.)
 template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& visit) {
     const std::vector<int>& bands = cells.bands();
-    const std::vector<double>& workBefore = cells.bandWorkBefore();
     const int count = int(bands.size()) - 1;
     const std::unique_ptr<std::atomic<bool>[]> done(new std::atomic<bool>[std::size_t(count)]);
     for (int k = 0; k < count; ++k)
@@ -131,14 +137,7 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
 #pragma omp parallel
     {
         const int threads = omp_get_num_threads(), t = omp_get_thread_num();
-        auto stretchStart = [&](int thread) { // the first band with thread's share before it
-            const double before = workBefore.back() * thread / threads;
-            int k = 0;
-            while (k < count && workBefore[std::size_t(k)] < before)
-                ++k;
-            return thread == 0 ? 0 : thread == threads ? count : k;
-        };
-        const int first = stretchStart(t), end = stretchStart(t + 1);
+        const auto [first, end] = cells.stretch(t, threads);
         const int lastEven = end > first && (end - 1) % 2 == 0 ? end - 1 : -1;
         const int lastOdd = first % 2 ? first : -1; // (none in an empty stretch: first == end)
         if (lastEven >= 0) run(lastEven);
@@ -148,6 +147,34 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
             if (odd >= first && odd < end && odd != lastOdd) runOdd(odd);
         }
         if (lastOdd >= 0 && lastOdd < end) runOdd(lastOdd);
+    }
+}
+
+// The particles [begin, end) of [0, n) thread t of 'threads' takes in a per-particle loop:
+// those of its stretch of bands (the particles it visits in forEachInBands) when 'cells' was
+// built for these n particles, else an equal chunk. Loops between the pair passes so touch
+// each particle on the core whose caches the passes left it in (dam break dx 0.02, 2
+// threads: 3.37-3.39 -> 3.28-3.29 s against equal chunks; with these loops on one thread
+// instead, their start-up cost saved, 3.4 -> 3.95 s: the particles then moved between the
+// cores at every step).
+struct ParticleRange {
+    int begin, end;
+};
+inline ParticleRange particleRange(const CellStencil* cells, int n, int t, int threads) {
+    if (cells && cells->size() == std::size_t(n) && cells->bands().size() > 1) {
+        const auto [first, end] = cells->stretch(t, threads);
+        return {cells->bands()[std::size_t(first)], cells->bands()[std::size_t(end)]};
+    }
+    return {int(long(n) * t / threads), int(long(n) * (t + 1) / threads)};
+}
+// body(i) for every i in [0, n), each thread over its particleRange.
+template <class Body> void forEachParticle(const CellStencil* cells, int n, Body&& body) {
+#pragma omp parallel
+    {
+        const auto [begin, end] =
+            particleRange(cells, n, omp_get_thread_num(), omp_get_num_threads());
+        for (int i = begin; i < end; ++i)
+            body(i);
     }
 }
 

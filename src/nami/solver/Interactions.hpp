@@ -31,12 +31,14 @@ struct InteractionParams {
     double contactRadius = 0, contactStrength = 0; // wall contact r0 [m], c0^2/r0; 0 = off
 };
 
-// Fluid pressures from the equation of state.
-inline void updateFluidPressure(Particles& pa, const TaitEos& eos) {
-    const int n = int(pa.size());
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i)
-        if (pa.type[i] == 0) pa.p[i] = eos.pressure(pa.rho[i]);
+// Fluid pressures from the equation of state (each thread over its particleRange of
+// 'cells').
+inline void updateFluidPressure(Particles& pa, const TaitEos& eos,
+                                const CellStencil* cells = nullptr) {
+    forEachParticle(cells, int(pa.size()), [&](int i) {
+        if (pa.type[std::size_t(i)] == 0)
+            pa.p[std::size_t(i)] = eos.pressure(pa.rho[std::size_t(i)]);
+    });
 }
 
 // Wall (dummy) particle pressure extrapolated from the fluid (Adami, Hu & Adams 2012):
@@ -99,17 +101,18 @@ struct ParticleFactors {
     std::vector<double> volume, pOverRho2, soundSpeed;
     std::vector<double> pairPressure, nearestWall;
     std::vector<double> gradientSums[5]; // bxx, bxz, bzz, sx, sz (DensityGradientSums)
-    void update(const Particles& pa, const TaitEos& eos, bool needSoundSpeed) {
-        const int n = int(pa.size());
+    // (each thread over its particleRange of 'cells')
+    void update(const Particles& pa, const TaitEos& eos, bool needSoundSpeed,
+                const CellStencil* cells = nullptr) {
         volume.resize(pa.size()), pOverRho2.resize(pa.size());
         if (needSoundSpeed) soundSpeed.resize(pa.size());
-#pragma omp parallel for schedule(static)
-        for (int i = 0; i < n; ++i) {
+        forEachParticle(cells, int(pa.size()), [&](int a) {
+            const std::size_t i = std::size_t(a);
             const double invRho = 1 / pa.rho[i];
             volume[i] = pa.m[i] * invRho;
             pOverRho2[i] = pa.p[i] * invRho * invRho;
             if (needSoundSpeed) soundSpeed[i] = eos.soundSpeed(pa.rho[i]);
-        }
+        });
     }
 };
 
@@ -256,8 +259,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     // along the vertical seawall's crest at dx 0.04, within its first layer, and was drawn
     // 1.2 dx into the wall at its edge. (Its pairs with fluid particles lie beyond the
     // kernel.)
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a) {
+    forEachParticle(&cells, n, [&](int a) {
         const bool drop =
             type[a] == 0 && p[a] < 0 &&
             !hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluid, radius2);
@@ -266,7 +268,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
         if constexpr (Gradient)
             for (int k = 0; k < 5; ++k)
                 gb[k][a] = 0;
-    }
+    });
 
     forEachInBands(cells, [&](int a) {
         const bool aFluid = type[a] == 0;
@@ -345,47 +347,54 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     double* gz = Gradient ? gradRhoZ->data() : nullptr;
     double maxA2 = 0;
     long touched = 0;
-#pragma omp parallel for schedule(static) reduction(max : maxA2) reduction(+ : touched)
-    for (int a = 0; a < n; ++a) {
-        if (type[a] != 0) {
-            sx[a] = sz[a] = 0;                         // (sx, sz are ax, az)
-            if constexpr (Gradient) gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
-            continue;
-        }
-        if constexpr (Gradient) {
-            DensityGradientSums grad;
-            grad.bxx = scale * gb[0][a], grad.bxz = scale * gb[1][a], grad.bzz = scale * gb[2][a];
-            grad.sx = scale * gb[3][a], grad.sz = scale * gb[4][a];
-            grad.solve(gx[a], gz[a]);
-        }
-        double cx = 0, cz = 0;
-        if (nearest[a] < r02) { // rare: only where a wall would leak
-            const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a];
-            const CellStencil::Runs& runs = cells.runs(std::size_t(a));
-            double wallVx = 0, wallVz = 0; // summed velocities of the wall particles in contact
-            int inContact = 0;
-            for (int r = 0; r < runs.count; ++r)
-                for (int b = runs.first[r]; b < runs.last[r]; ++b) {
-                    const double dx = xa - x[b], dz = za - z[b];
-                    const double r2 = dx * dx + dz * dz;
-                    if (!(r2 < r02 && type[b] != 0)) continue;
-                    const double vDotR = (vxa - vx[b]) * dx + (vza - vz[b]) * dz;
-                    const double s = wallContactFactor(r2, r0, strength) -
-                                     wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
-                    cx += s * dx;
-                    cz += s * dz;
-                    wallVx += uRelease[b], wallVz += wRelease[b], ++inContact;
-                }
-            if (cx != 0 || cz != 0) { // rare: a few particles a step
-                ++touched;
-                projectOnWallNormal(a, x, z, type, cells, kernel, uRelease[a] - wallVx / inContact,
-                                    wRelease[a] - wallVz / inContact, cx, cz);
+#pragma omp parallel reduction(max : maxA2) reduction(+ : touched)
+    {
+        const auto [begin, end] =
+            particleRange(&cells, n, omp_get_thread_num(), omp_get_num_threads());
+        for (int a = begin; a < end; ++a) {
+            if (type[a] != 0) {
+                sx[a] = sz[a] = 0; // (sx, sz are ax, az)
+                if constexpr (Gradient)
+                    gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
+                continue;
             }
+            if constexpr (Gradient) {
+                DensityGradientSums grad;
+                grad.bxx = scale * gb[0][a], grad.bxz = scale * gb[1][a],
+                grad.bzz = scale * gb[2][a];
+                grad.sx = scale * gb[3][a], grad.sz = scale * gb[4][a];
+                grad.solve(gx[a], gz[a]);
+            }
+            double cx = 0, cz = 0;
+            if (nearest[a] < r02) { // rare: only where a wall would leak
+                const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a];
+                const CellStencil::Runs& runs = cells.runs(std::size_t(a));
+                double wallVx = 0, wallVz = 0; // summed velocities of the wall particles in contact
+                int inContact = 0;
+                for (int r = 0; r < runs.count; ++r)
+                    for (int b = runs.first[r]; b < runs.last[r]; ++b) {
+                        const double dx = xa - x[b], dz = za - z[b];
+                        const double r2 = dx * dx + dz * dz;
+                        if (!(r2 < r02 && type[b] != 0)) continue;
+                        const double vDotR = (vxa - vx[b]) * dx + (vza - vz[b]) * dz;
+                        const double s = wallContactFactor(r2, r0, strength) -
+                                         wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
+                        cx += s * dx;
+                        cz += s * dz;
+                        wallVx += uRelease[b], wallVz += wRelease[b], ++inContact;
+                    }
+                if (cx != 0 || cz != 0) { // rare: a few particles a step
+                    ++touched;
+                    projectOnWallNormal(a, x, z, type, cells, kernel,
+                                        uRelease[a] - wallVx / inContact,
+                                        wRelease[a] - wallVz / inContact, cx, cz);
+                }
+            }
+            const double sumScale = ec ? scale / rho[a] : scale;
+            sx[a] = -sumScale * sx[a] + cx + prm.g.x;
+            sz[a] = -sumScale * sz[a] + cz + prm.g.z;
+            maxA2 = std::max(maxA2, sx[a] * sx[a] + sz[a] * sz[a]);
         }
-        const double sumScale = ec ? scale / rho[a] : scale;
-        sx[a] = -sumScale * sx[a] + cx + prm.g.x;
-        sz[a] = -sumScale * sz[a] + cz + prm.g.z;
-        maxA2 = std::max(maxA2, sx[a] * sx[a] + sz[a] * sz[a]);
     }
     contacts += touched;
     return std::sqrt(maxA2);
@@ -399,17 +408,18 @@ struct DensityRateFactors {
     std::vector<double> gradRhoX, gradRhoZ; // renormalised density gradient (delta-SPH only)
     std::vector<double> fluidWithin;
     // rho / c^2 only with 'hydrostatic' (the Molteni-Colagrossi form's: a power per particle).
-    void update(const Particles& pa, const TaitEos& eos, bool hydrostatic = true) {
-        const int n = int(pa.size());
+    // (each thread over its particleRange of 'cells')
+    void update(const Particles& pa, const TaitEos& eos, bool hydrostatic = true,
+                const CellStencil* cells = nullptr) {
         diffusionWeight.resize(pa.size());
         if (hydrostatic) rhoOverC2.resize(pa.size());
-#pragma omp parallel for schedule(static)
-        for (int i = 0; i < n; ++i) {
+        forEachParticle(cells, int(pa.size()), [&](int a) {
+            const std::size_t i = std::size_t(a);
             diffusionWeight[i] = pa.type[i] == 0 ? pa.m[i] / pa.rho[i] : 0.0;
-            if (!hydrostatic) continue;
+            if (!hydrostatic) return;
             const double c = eos.soundSpeed(pa.rho[i]);
             rhoOverC2[i] = pa.rho[i] / (c * c);
-        }
+        });
     }
 };
 
@@ -448,9 +458,7 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     // the fluid particles within the kernel, a itself among them)
     double* __restrict sum = D.data();
     double* __restrict within = f.fluidWithin.data();
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a)
-        sum[a] = 0, within[a] = type[a] == 0 ? 1.0 : 0.0;
+    forEachParticle(&cells, n, [&](int a) { sum[a] = 0, within[a] = type[a] == 0 ? 1.0 : 0.0; });
 
     forEachInBands(cells, [&](int a) {
         const bool aFluid = type[a] == 0;
@@ -510,9 +518,9 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     // over wall particles alone, says nothing of its volume (a drop hopping down a dry slope
     // drove it below 0.7 rho0), so it keeps the density it left with.
     const double scale = kernel.gradShapeScale();
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a)
-        sum[a] = type[a] == 0 && within[a] > 1 ? scale * sum[a] : 0.0; // (sum is D)
+    forEachParticle(&cells, n, [&](int a) { // (sum is D)
+        sum[a] = type[a] == 0 && within[a] > 1 ? scale * sum[a] : 0.0;
+    });
 }
 
 } // namespace nami

@@ -225,7 +225,7 @@ Simulation::Ledger Simulation::ledger() const {
 
 void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
     refreshNeighbours();
-    updateFluidPressure(pa_, prm_.eos);
+    updateFluidPressure(pa_, prm_.eos, &stencil_);
     const std::vector<double>* releaseVx = releaseAtStepStart ? &vx0_ : nullptr;
     const std::vector<double>* releaseVz = releaseAtStepStart ? &vz0_ : nullptr;
     std::visit(
@@ -233,7 +233,7 @@ void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
             updateWallPressure(pa_, stencil_, k, prm_, paddleAcceleration_, wallPressure_);
             if (forces) {
                 using K = std::decay_t<decltype(k)>;
-                factors_.update(pa_, prm_.eos, prm_.alpha > 0 || prm_.beta > 0);
+                factors_.update(pa_, prm_.eos, prm_.alpha > 0 || prm_.beta > 0, &stencil_);
                 // The delta-SPH diffusion's gradients come from this pass (same positions and
                 // densities as the density pass that follows).
                 const bool gradient = diffusion_ == DiffusionTerm::DeltaSPH;
@@ -273,7 +273,8 @@ void Simulation::densityRate() {
     densityFactors_.rhoOverC2.swap(factors_.pOverRho2);
     densityFactors_.fluidWithin.swap(factors_.nearestWall);
     if (diffusion)
-        densityFactors_.update(pa_, prm_.eos, diffusion_ == DiffusionTerm::MolteniColagrossi);
+        densityFactors_.update(pa_, prm_.eos, diffusion_ == DiffusionTerm::MolteniColagrossi,
+                               &stencil_);
     std::visit(
         [&](const auto& k) {
             using K = std::decay_t<decltype(k)>;
@@ -399,12 +400,11 @@ void Simulation::symplecticEuler(double dt) {
     double* __restrict vx = pa_.vx.data(), * __restrict vz = pa_.vz.data();
     double* __restrict rho = pa_.rho.data(), * __restrict x = pa_.x.data(), * __restrict z = pa_.z.data();
     const double* __restrict ax = ax_.data(), * __restrict az = az_.data();
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
+    forEachParticle(&stencil_, n, [=](int i) {
         const double fluid = type[i] == 0 ? dt : 0.0;
         vx[i] += fluid * ax[i];
         vz[i] += fluid * az[i];
-    }
+    });
     if (paddle_) { // the paddle's v^{n+1}, at its positions r^n like everything else
         const double U = paddleVelocity(time_ + dt);
         for (int i : paddleIndex_)
@@ -412,13 +412,12 @@ void Simulation::symplecticEuler(double dt) {
     }
     densityRate();
     const double* __restrict D = D_.data();
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
+    forEachParticle(&stencil_, n, [=](int i) {
         const double fluid = type[i] == 0 ? dt : 0.0;
         rho[i] += fluid * D[i];
         x[i] += fluid * vx[i];
         z[i] += fluid * vz[i];
-    }
+    });
 }
 
 void Simulation::saveStartOfStep() {
