@@ -60,7 +60,7 @@ CellStencil::Stretch CellStencil::stretch(int t, int threads) const {
     auto start = [&](int thread) { // the band boundary nearest thread's share of the work
         if (thread == 0) return 0;
         if (thread == threads) return count;
-        const double before = bandWorkBefore_.back() * thread / threads;
+        const double before = bandWorkBefore_.back() * balance_.start(thread, threads);
         int k = 0;
         while (k < count && bandWorkBefore_[std::size_t(k)] < before)
             ++k;

@@ -18,8 +18,10 @@
 // band's first two, and each particle's sum takes its terms in one fixed order whatever the
 // thread count.
 #include "nami/core/Lanes.hpp"
+#include "nami/neighbours/BandBalance.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <omp.h>
@@ -68,12 +70,16 @@ public:
     // count): the blocks of later candidates of their particles with something to sum, and
     // one per such particle.
     const std::vector<double>& bandWorkBefore() const { return bandWorkBefore_; }
-    // The bands [first, end) thread t of 'threads' takes in forEachInBands: consecutive bands
-    // of about equal estimated work, split at the band boundaries nearest to equal shares.
+    // The bands [first, end) thread t of 'threads' takes in forEachInBands: consecutive bands,
+    // split at the band boundaries nearest to the threads' shares of the estimated work
+    // (balance(): equal at first, then as the passes measured the threads' speeds).
     struct Stretch {
         int first, end;
     };
     Stretch stretch(int t, int threads) const;
+    // The threads' shares, which forEachInBands updates after each pass (kept over rebuilds;
+    // a pass's sums do not depend on them).
+    BandBalance& balance() const { return balance_; }
     // Whether any fluid particle is among them (a wall particle without one, far from the
     // water, has nothing to sum).
     bool fluidAmong(std::size_t i) const { return cellHasFluid_[std::size_t(cellOf_[i])] != 0; }
@@ -100,6 +106,7 @@ private:
     std::vector<int> bands_;
     std::vector<double> bandWorkBefore_;
     std::vector<int> countBefore_; // the builds' scratch, kept for the next build
+    mutable BandBalance balance_;
     void buildBands(const CellList& cells);
 };
 
@@ -108,9 +115,9 @@ private:
 // (see bands()), so two bands next to each other never run at once, and an odd band runs
 // after the even bands on both its sides: each particle's terms arrive in the same order
 // (its even band's, then its odd band's) whatever the thread count.
-// Each thread takes one stretch of consecutive bands of about equal estimated work
-// (bandWorkBefore(); split at the band boundaries nearest to equal shares), so that its
-// particles stay in its core's caches from pass to pass.
+// Each thread takes one stretch of consecutive bands (stretch(): its share of the estimated
+// work, the shares following the speeds the threads showed in the passes before, which each
+// pass measures), so that its particles stay in its core's caches from pass to pass.
 // Within it: its last band first if that is even (the next thread's first band may wait for
 // it), then the even bands in order, each odd band k right after even band k + 3 (its two
 // neighbours done by then), and its first band last if that is odd (it waits for the
@@ -134,9 +141,14 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
                 spinPause();
     };
     auto runOdd = [&](int k) { waitFor(k - 1), waitFor(k + 1), run(k); };
+    BandBalance& balance = cells.balance();
+    const std::vector<double>& workBefore = cells.bandWorkBefore();
 #pragma omp parallel
     {
         const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+        balance.prepare(threads);
+        const auto started = std::chrono::steady_clock::now();
         const auto [first, end] = cells.stretch(t, threads);
         const int lastEven = end > first && (end - 1) % 2 == 0 ? end - 1 : -1;
         const int lastOdd = first % 2 ? first : -1; // (none in an empty stretch: first == end)
@@ -147,6 +159,12 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
             if (odd >= first && odd < end && odd != lastOdd) runOdd(odd);
         }
         if (lastOdd >= 0 && lastOdd < end) runOdd(lastOdd);
+        const std::chrono::duration<double> took = std::chrono::steady_clock::now() - started;
+        balance.record(t, workBefore[std::size_t(end)] - workBefore[std::size_t(first)],
+                       took.count());
+#pragma omp barrier
+#pragma omp single nowait
+        balance.update(threads);
     }
 }
 
