@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <memory>
 #include <omp.h>
+#include <thread>
 #include <vector>
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -135,10 +136,13 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
             visit(i);
         done[std::size_t(k)].store(true, std::memory_order_release);
     };
-    auto waitFor = [&](int k) {
-        if (k < count)
-            while (!done[std::size_t(k)].load(std::memory_order_acquire))
+    auto waitFor = [&](int k) { // spin a while, then yield: with more threads than cores
+        if (k >= count) return; // the thread to wait for may need this core to finish
+        for (int spins = 0; !done[std::size_t(k)].load(std::memory_order_acquire); ++spins)
+            if (spins < 1000)
                 spinPause();
+            else
+                std::this_thread::yield();
     };
     auto runOdd = [&](int k) { waitFor(k - 1), waitFor(k + 1), run(k); };
     BandBalance& balance = cells.balance();
