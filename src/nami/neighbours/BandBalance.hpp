@@ -52,8 +52,6 @@ public:
         for (double& s : share_)
             s /= sum;
     }
-    // The current shares (empty until the first update on this thread count).
-    const std::vector<double>& shares() const { return share_; }
 
 private:
     std::vector<double> share_, speed_;
