@@ -27,6 +27,8 @@ public:
     // Particles of cell c: sorted()[cellStart()[c] .. cellStart()[c+1]).
     const std::vector<int>& cellStart() const { return cellStart_; }
     const std::vector<int>& sorted() const { return sorted_; }
+    // The same, to reorder within a cell (the cells' ranges stay as they are).
+    std::vector<int>& sorted() { return sorted_; }
     // The 3 x 3 cells around cell (ix, iz) as runs of consecutive entries of sorted():
     // [first[r], last[r]) for r < the returned count (at most 3), in cell order.
     int stencilRuns(int ix, int iz, int first[3], int last[3]) const {

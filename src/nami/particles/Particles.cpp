@@ -31,11 +31,22 @@ void Particles::permute(const std::vector<std::size_t>& order) {
     permute(order, scratch);
 }
 
-void Particles::permute(const std::vector<std::size_t>& order, PermuteScratch& scratch) {
-    for (auto* v : {&x, &z, &vx, &vz, &rho, &p, &m})
+namespace {
+template <class Index>
+void permuteArrays(Particles& pa, const std::vector<Index>& order, PermuteScratch& scratch) {
+    for (auto* v : {&pa.x, &pa.z, &pa.vx, &pa.vz, &pa.rho, &pa.p, &pa.m})
         reorder(*v, order, scratch.reals);
-    reorder(type, order, scratch.ints);
-    reorder(id, order, scratch.ids);
+    reorder(pa.type, order, scratch.ints);
+    reorder(pa.id, order, scratch.ids);
+}
+} // namespace
+
+void Particles::permute(const std::vector<std::size_t>& order, PermuteScratch& scratch) {
+    permuteArrays(*this, order, scratch);
+}
+
+void Particles::permute(const std::vector<int>& order, PermuteScratch& scratch) {
+    permuteArrays(*this, order, scratch);
 }
 
 std::vector<std::size_t> Particles::idOrder() const {

@@ -48,6 +48,7 @@ struct Particles {
     void permute(const std::vector<std::size_t>& order);
     // The same through scratch arrays the caller keeps (see PermuteScratch).
     void permute(const std::vector<std::size_t>& order, PermuteScratch& scratch);
+    void permute(const std::vector<int>& order, PermuteScratch& scratch);
     // The indices in ascending id order: the order of the particle files a time folder
     // holds, whatever the order in memory.
     std::vector<std::size_t> idOrder() const;
@@ -56,13 +57,13 @@ struct Particles {
 // v[k] = (old) v[order[k]], gathered through 'scratch', which then holds v's old storage for
 // the next array of the same type: one allocation per type and reordering, not one per
 // array (a fresh block is fresh pages, and page faults serialise the threads).
-template <class T>
-void reorder(std::vector<T>& v, const std::vector<std::size_t>& order, std::vector<T>& scratch) {
+template <class T, class Index>
+void reorder(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>& scratch) {
     scratch.resize(order.size());
     const long n = long(order.size());
 #pragma omp parallel for schedule(static) if (n > 8192)
     for (long k = 0; k < n; ++k)
-        scratch[std::size_t(k)] = v[order[std::size_t(k)]];
+        scratch[std::size_t(k)] = v[std::size_t(order[std::size_t(k)])];
     v.swap(scratch);
 }
 

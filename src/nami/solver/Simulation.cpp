@@ -69,8 +69,7 @@ void Simulation::buildNeighbours() {
     const double radius = kernelRadius(kernel_) + skin_;
     CellList& cells = cells_;
     cells.build(xBuild_, zBuild_, CellStencil::cellSize(radius));
-    std::vector<std::size_t>& order = order_;
-    order.assign(cells.sorted().begin(), cells.sorted().end());
+    std::vector<int>& order = cells.sorted(); // (sorted by id within each cell below)
     {
         const auto& cs = cells.cellStart();
         const int nCells = int(cs.size()) - 1;
@@ -78,7 +77,7 @@ void Simulation::buildNeighbours() {
 #pragma omp parallel for schedule(dynamic, 256)
         for (int c = 0; c < nCells; ++c)
             std::sort(order.begin() + cs[c], order.begin() + cs[c + 1],
-                      [id](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+                      [id](int a, int b) { return id[a] < id[b]; });
     }
     pa_.permute(order, permuteScratch_);
     auto apply = [&](std::vector<double>& v) {
@@ -107,7 +106,6 @@ void Simulation::releaseNeighbourList() {
     if (!listValid_) return;
     stencil_.release();
     cells_.release();
-    std::vector<std::size_t>().swap(order_);
     permuteScratch_.release();
     listReleased_ = true;
 }

@@ -138,10 +138,10 @@ private:
     DiffusionTerm diffusion_ = DiffusionTerm::None; // which density diffusion, if any
     Particles pa_;
     CellStencil stencil_;
-    // A rebuild's cells, order and reordering scratch, kept for the next one (fresh pages
-    // at every rebuild were most of the run's page faults, serial); freed with the stencil.
+    // A rebuild's cells (their order, by id within a cell, is the particles' new order) and
+    // reordering scratch, kept for the next one (fresh pages at every rebuild were most of
+    // the run's page faults, serial); freed with the stencil.
     CellList cells_;
-    std::vector<std::size_t> order_;
     PermuteScratch permuteScratch_;
     std::vector<double> ax_, az_, D_;
     std::vector<double> wallPressure_; // updateWallPressure's scratch
