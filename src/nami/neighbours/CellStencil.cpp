@@ -74,14 +74,15 @@ CellStencil::Stretch CellStencil::stretch(int t, int threads) const {
 
 void CellStencil::buildBands(const CellList& cells) {
     const int n = int(cellOf_.size()), lines = cells.lineCount();
+    auto active = [&](int i) { // something to sum: a fluid particle, or a wall with fluid in reach
+        return fluid_[std::size_t(i)] > 0 || cellHasFluid_[std::size_t(cellOf_[std::size_t(i)])];
+    };
     // Particles with something to sum before each place in memory.
     std::vector<int>& activeBefore = countBefore_; // (build() is done with it)
     activeBefore.resize(std::size_t(n) + 1);
     activeBefore[0] = 0;
     for (int i = 0; i < n; ++i)
-        activeBefore[std::size_t(i) + 1] =
-            activeBefore[std::size_t(i)] +
-            (fluid_[std::size_t(i)] > 0 || cellHasFluid_[std::size_t(cellOf_[std::size_t(i)])]);
+        activeBefore[std::size_t(i) + 1] = activeBefore[std::size_t(i)] + active(i);
     const int work = std::max(64, activeBefore[std::size_t(n)] / 64);
     auto separates = [&](int firstLine, int endLine) { // see bands()
         return endLine - firstLine >= 3 &&
@@ -106,11 +107,10 @@ void CellStencil::buildBands(const CellList& cells) {
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < count; ++k)
         for (int i = bands_[std::size_t(k)]; i < bands_[std::size_t(k) + 1]; ++i) {
-            const std::size_t c = std::size_t(cellOf_[std::size_t(i)]);
-            if (!(fluid_[std::size_t(i)] > 0 || cellHasFluid_[c])) continue;
+            if (!active(i)) continue;
             // its blocks of later candidates (forEachLaterCandidateBlock), and one for the
             // particle's own loads and sums
-            const Runs& r = cellRuns_[c];
+            const Runs& r = cellRuns_[std::size_t(cellOf_[std::size_t(i)])];
             double blocks = 1;
             for (int l = 0; l < r.count; ++l)
                 if (r.last[l] > i + 1)
