@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -50,6 +51,36 @@ TEST(DamBreak, PaperSchemeFrontMatchesMartinMoyceAndConverges) {
         EXPECT_LT(c.rmsShifted, 0.05);
         EXPECT_LE(c.rmsShifted, previous) << "front shape error grew as dx was halved";
         previous = c.rmsShifted;
+    }
+}
+
+// The pair passes' single precision (sphSchemes precision single) against double: the fronts
+// agree to within one particle spacing (what the front, the farthest fluid particle, is
+// resolved to) at every sample, and both meet Martin & Moyce as above.
+TEST(DamBreak, SingleAndDoublePrecisionGiveTheSameFront) {
+    const double dx = 0.04;
+    const std::string single = test::runTutorial(
+        "damBreak", "damBreak_single_0.04",
+        {{"constant/geometryDict", "dx", "0.04"}, {"system/sphSchemes", "precision", "single"}});
+    const std::string exact = test::runTutorial("damBreak", "damBreak_double_0.04",
+                                                {{"constant/geometryDict", "dx", "0.04"}});
+    const Series a = test::column(single + "/postProcessing/front/0/front.dat", 1);
+    const Series b = test::column(exact + "/postProcessing/front/0/front.dat", 1);
+    ASSERT_EQ(a.t.size(), b.t.size());
+    ASSERT_GT(a.t.size(), 100u);
+    double worst = 0;
+    for (std::size_t k = 0; k < a.t.size(); ++k) {
+        ASSERT_NEAR(a.t[k], b.t[k], 1e-3); // (each the first step past a sample time)
+        worst = std::max(worst, std::abs(a.y[k] - b.y[k]));
+    }
+    std::printf("damBreak dx 0.04: fronts in single and double precision %.4f m apart at worst "
+                "(dx %.2f m)\n",
+                worst, dx);
+    EXPECT_LE(worst, dx);
+    for (const std::string& dir : {single, exact}) {
+        const Comparison c = frontErrors(dir, 1.0);
+        EXPECT_LT(c.rmsUnshifted, 0.15) << dir;
+        EXPECT_LT(c.rmsShifted, 0.05) << dir;
     }
 }
 

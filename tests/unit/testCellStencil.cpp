@@ -1,8 +1,10 @@
-// The cell stencil and its eight-lane visits: every pair within the search radius is among
-// a particle's candidates exactly once, each candidate is taken exactly once (weight 1);
-// every pair is among exactly one of its two particles' later candidates, and the bands of
-// one phase write to separate particles; the vectorised passes give the sums a plain loop
-// over all pairs gives, the same to the last bit on any number of threads.
+// The cell stencil and its visits in blocks of lanes (eight doubles, or eight floats): every
+// pair within the search radius is among a particle's candidates exactly once, each
+// candidate is taken exactly once (weight 1); every pair is among exactly one of its two
+// particles' later candidates, and the bands of one phase write to separate particles; the
+// vectorised passes, in double and in single precision, give the sums a plain loop over all
+// pairs gives (in double to round-off, in single to float precision), the same to the last
+// bit on any number of threads.
 #include "nami/kernels/Kernels.hpp"
 #include "nami/neighbours/CellList.hpp"
 #include "nami/neighbours/CellStencil.hpp"
@@ -89,7 +91,8 @@ TEST(CellStencil, HoldsEveryPairWithinTheRadiusOnce) {
     }
 }
 
-TEST(CellStencil, BlocksTakeEachCandidateOnce) {
+// (V: the lane type of the blocks, Lanes or FloatLanes)
+template <class V> void checkBlocksTakeEachCandidateOnce() {
     const double radius = 0.04;
     for (const int n : {5, 8, 9, 300}) {
         const Particles pa = scattered(n, 0.2, 0.12, radius, 11u + unsigned(n));
@@ -98,12 +101,12 @@ TEST(CellStencil, BlocksTakeEachCandidateOnce) {
         for (int a = 0; a < n; ++a) {
             std::vector<double> taken(std::size_t(n), 0.0);
             const CellStencil::Runs& runs = stencil.runs(std::size_t(a));
-            forEachCandidateBlock(runs, n, [&](int b0, auto weight) {
+            forEachCandidateBlock<V>(runs, n, [&](int b0, auto weight) {
                 using T = decltype(weight);
-                const T w = weight; // (a double: one candidate; Lanes: eight)
-                for (int l = 0; l < (std::is_same_v<T, double> ? 1 : laneCount); ++l) {
+                const T w = weight; // (a scalar: one candidate; lanes: a block)
+                for (int l = 0; l < lanesIn<T>; ++l) {
                     ASSERT_LT(b0 + l, n) << "a block reads past the particles";
-                    if constexpr (std::is_same_v<T, double>)
+                    if constexpr (lanesIn<T> == 1)
                         taken[std::size_t(b0)] += w;
                     else
                         taken[std::size_t(b0 + l)] += w[l];
@@ -117,12 +120,16 @@ TEST(CellStencil, BlocksTakeEachCandidateOnce) {
         }
     }
 }
+TEST(CellStencil, BlocksTakeEachCandidateOnce) {
+    checkBlocksTakeEachCandidateOnce<Lanes>();
+    checkBlocksTakeEachCandidateOnce<FloatLanes>();
+}
 
 // Each pair of candidates is visited once, from the particle lower in memory: its later
 // blocks take (weight 1) only candidates after it, and between them every pair within
 // the radius once. Wide and tall domains, sets of 3 to 900 (the end of memory reached by
 // blocks of the last particles, and sets smaller than a block).
-TEST(CellStencil, LaterBlocksTakeEachPairOnce) {
+template <class V> void checkLaterBlocksTakeEachPairOnce() {
     const double radius = 0.04;
     for (const auto& [n, w, hgt] : {std::tuple{3, 0.05, 0.05}, std::tuple{9, 0.1, 0.03},
                                     std::tuple{500, 1.0, 0.2}, std::tuple{900, 0.3, 1.5}}) {
@@ -131,14 +138,14 @@ TEST(CellStencil, LaterBlocksTakeEachPairOnce) {
         stencil.build(pa.x, pa.z, pa.type, radius);
         std::vector<double> pairs(std::size_t(n) * std::size_t(n), 0.0);
         for (int a = 0; a < n; ++a)
-            forEachLaterCandidateBlock(
+            forEachLaterCandidateBlock<V>(
                 stencil.runs(std::size_t(a)), a, n, [&](int b0, auto weight) {
                     using T = decltype(weight);
                     const T wt = weight;
-                    for (int l = 0; l < (std::is_same_v<T, double> ? 1 : laneCount); ++l) {
+                    for (int l = 0; l < lanesIn<T>; ++l) {
                         ASSERT_LT(b0 + l, n) << "a block reads past the particles";
                         double taken;
-                        if constexpr (std::is_same_v<T, double>)
+                        if constexpr (lanesIn<T> == 1)
                             taken = wt;
                         else
                             taken = wt[l];
@@ -157,6 +164,10 @@ TEST(CellStencil, LaterBlocksTakeEachPairOnce) {
                     EXPECT_LE(seen, 1.0);
             }
     }
+}
+TEST(CellStencil, LaterBlocksTakeEachPairOnce) {
+    checkLaterBlocksTakeEachPairOnce<Lanes>();
+    checkLaterBlocksTakeEachPairOnce<FloatLanes>();
 }
 
 // The bands cover memory in order, and no two bands of one phase touch the same particle
@@ -179,7 +190,7 @@ static Particles stripes(double radius) {
     return pa;
 }
 
-TEST(CellStencil, BandsOfOnePhaseTouchSeparateParticles) {
+template <class V> void checkBandsOfOnePhaseTouchSeparateParticles() {
     const double radius = 0.04;
     for (const auto& [n, w, hgt] :
          {std::tuple{9, 0.1, 0.03}, std::tuple{2000, 2.0, 0.2}, std::tuple{1500, 0.3, 1.5},
@@ -210,16 +221,18 @@ TEST(CellStencil, BandsOfOnePhaseTouchSeparateParticles) {
                         t = int(k);
                     };
                     touch(a);
-                    forEachLaterCandidateBlock(
+                    forEachLaterCandidateBlock<V>(
                         stencil.runs(std::size_t(a)), a, count, [&](int b0, auto weight) {
-                            const int lanes =
-                                std::is_same_v<decltype(weight), double> ? 1 : laneCount;
-                            for (int l = 0; l < lanes; ++l)
+                            for (int l = 0; l < lanesIn<decltype(weight)>; ++l)
                                 touch(b0 + l);
                         });
                 }
         }
     }
+}
+TEST(CellStencil, BandsOfOnePhaseTouchSeparateParticles) {
+    checkBandsOfOnePhaseTouchSeparateParticles<Lanes>();
+    checkBandsOfOnePhaseTouchSeparateParticles<FloatLanes>();
 }
 
 // forEachInBands hands out every band once, never two neighbouring bands at the same time,
@@ -313,9 +326,11 @@ TEST(CellStencil, ParticleRangesAreTheThreadsStretches) {
 }
 
 // The momentum and density passes (eight lanes at a time) against the same formulas summed
-// pair by pair over all particles: the paper's momentum equation and continuity,
-// Molteni-Colagrossi diffusion, artificial viscosity.
-TEST(CellStencil, PassesEqualAPlainSumOverAllPairs) {
+// pair by pair over all particles in double: the paper's momentum equation and continuity,
+// Molteni-Colagrossi diffusion, artificial viscosity. S: the passes' precision; 'tolerance'
+// of the largest sum: round-off in double (1e-11), in single what float's 6e-8 a rounding
+// makes of some ten operations a term over some sixty terms (~5e-6: 1e-5).
+template <class S> void checkPassesEqualAPlainSum(double tolerance) {
     const double dx = 0.01, c0 = 20;
     const WendlandC2 kernel(2 * dx);
     const Particles start = scattered(600, 0.3, 0.2, kernel.radius() * 1.1, 5u);
@@ -329,13 +344,13 @@ TEST(CellStencil, PassesEqualAPlainSumOverAllPairs) {
     updateFluidPressure(pa, prm.eos);
     for (std::size_t i = 0; i < pa.size(); ++i)
         if (!pa.isFluid(i)) pa.p[i] = 50.0 * double(i % 7), pa.rho[i] = prm.eos.density(pa.p[i]);
-    ParticleFactors factors;
+    ParticleFactorsOf<S> factors;
     factors.update(pa, prm.eos, true);
     std::vector<double> ax(pa.size()), az(pa.size()), D(pa.size());
     long contacts = 0;
     computeAcceleration<WendlandC2, MomentumForm::EnergyConserving, true>(
         pa, stencil, kernel, prm, factors, ax, az, contacts);
-    DensityRateFactors df;
+    DensityRateFactorsOf<S> df;
     df.update(pa, prm.eos);
     computeDensityRate<WendlandC2, DiffusionTerm::MolteniColagrossi>(pa, stencil, kernel, prm, df,
                                                                      D);
@@ -371,30 +386,38 @@ TEST(CellStencil, PassesEqualAPlainSumOverAllPairs) {
         scaleA = std::max({scaleA, std::abs(sx), std::abs(sz)});
         scaleD = std::max(scaleD, std::abs(d));
     }
-    std::printf("passes against all pairs: acceleration %.2e of %.2e m/s2, density rate %.2e of "
-                "%.2e kg/m3/s\n",
-                worstA, scaleA, worstD, scaleD);
-    EXPECT_LT(worstA, 1e-11 * scaleA);
-    EXPECT_LT(worstD, 1e-11 * scaleD);
+    std::printf("passes (%s) against all pairs: acceleration %.2e of %.2e m/s2, density rate "
+                "%.2e of %.2e kg/m3/s\n",
+                std::is_same_v<S, float> ? "single" : "double", worstA, scaleA, worstD, scaleD);
+    EXPECT_LT(worstA, tolerance * scaleA);
+    EXPECT_LT(worstD, tolerance * scaleD);
+}
+TEST(CellStencil, PassesEqualAPlainSumOverAllPairs) {
+    checkPassesEqualAPlainSum<double>(1e-11);
+    checkPassesEqualAPlainSum<float>(1e-5);
 }
 
 // Monaghan's momentum form, and the renormalised density gradient summed in the same pass
 // (delta-SPH), against plain sums over all pairs; then the delta-SPH density rate.
-TEST(CellStencil, MonaghanFormAndDensityGradientEqualAPlainSum) {
+// Tolerances as above, the gradient's and its rate's ten times looser: the gradient solves
+// a 2 x 2 system whose determinant may fall to 0.01 of a full support's (DensityGradientSums).
+template <class S>
+void checkMonaghanFormAndDensityGradient(double tolerance, double gradientTolerance) {
     ScatteredWater water(700, 0.3, 0.25, 9u, 0.0);
     water.setWallPressures([](std::size_t i) { return 40.0 * double(i % 5); });
     Particles& pa = water.pa;
     const WendlandC2& kernel = water.kernel;
     const InteractionParams& prm = water.prm;
     const CellStencil& stencil = water.stencil;
-    ParticleFactors factors;
+    ParticleFactorsOf<S> factors;
     factors.update(pa, prm.eos, false);
     const std::size_t n = pa.size();
-    std::vector<double> ax(n), az(n), gx(n), gz(n), D(n);
+    std::vector<double> ax(n), az(n), D(n);
+    std::vector<S> gx(n), gz(n);
     long contacts = 0;
     computeAcceleration<WendlandC2, MomentumForm::Monaghan, false, true>(
         pa, stencil, kernel, prm, factors, ax, az, contacts, nullptr, nullptr, &gx, &gz);
-    DensityRateFactors df;
+    DensityRateFactorsOf<S> df;
     df.update(pa, prm.eos, false);
     df.gradRhoX = gx, df.gradRhoZ = gz;
     computeDensityRate<WendlandC2, DiffusionTerm::DeltaSPH>(pa, stencil, kernel, prm, df, D);
@@ -442,17 +465,23 @@ TEST(CellStencil, MonaghanFormAndDensityGradientEqualAPlainSum) {
         worstD = std::max(worstD, std::abs(d - D[a]));
         scaleD = std::max(scaleD, std::abs(d));
     }
-    std::printf("Monaghan form %.2e of %.2e m/s2, density gradient %.2e of %.2e kg/m4, delta-SPH "
-                "rate %.2e of %.2e kg/m3/s\n",
-                worstA, scaleA, worstG, scaleG, worstD, scaleD);
-    EXPECT_LT(worstA, 1e-11 * scaleA);
-    EXPECT_LT(worstG, 1e-9 * scaleG);
-    EXPECT_LT(worstD, 1e-9 * scaleD);
+    std::printf("(%s) Monaghan form %.2e of %.2e m/s2, density gradient %.2e of %.2e kg/m4, "
+                "delta-SPH rate %.2e of %.2e kg/m3/s\n",
+                std::is_same_v<S, float> ? "single" : "double", worstA, scaleA, worstG, scaleG,
+                worstD, scaleD);
+    EXPECT_LT(worstA, tolerance * scaleA);
+    EXPECT_LT(worstG, gradientTolerance * scaleG);
+    EXPECT_LT(worstD, gradientTolerance * scaleD);
+}
+TEST(CellStencil, MonaghanFormAndDensityGradientEqualAPlainSum) {
+    checkMonaghanFormAndDensityGradient<double>(1e-11, 1e-9);
+    checkMonaghanFormAndDensityGradient<float>(1e-5, 1e-4);
 }
 
 // The passes give the same sums to the last bit on 1, 2 and 3 threads (each pair's two
-// shares arrive at each particle in an order the thread count does not change).
-TEST(CellStencil, PassesDoNotDependOnTheThreadCount) {
+// shares arrive at each particle in an order the thread count does not change), in either
+// precision S.
+template <class S> void checkPassesDoNotDependOnTheThreadCount() {
     ScatteredWater water(3000, 1.0, 0.5, 31u, 0.05);
     const Particles& pa = water.pa;
     const WendlandC2& kernel = water.kernel;
@@ -461,19 +490,21 @@ TEST(CellStencil, PassesDoNotDependOnTheThreadCount) {
     const std::size_t n = pa.size();
     auto sums = [&](int threads) {
         omp_set_num_threads(threads);
-        ParticleFactors factors;
+        ParticleFactorsOf<S> factors;
         factors.update(pa, prm.eos, true);
-        std::vector<double> ax(n), az(n), gx(n), gz(n), D(n), Dmc(n);
+        std::vector<double> ax(n), az(n), D(n), Dmc(n);
+        std::vector<S> gx(n), gz(n);
         long contacts = 0;
         computeAcceleration<WendlandC2, MomentumForm::EnergyConserving, true, true>(
             pa, stencil, kernel, prm, factors, ax, az, contacts, nullptr, nullptr, &gx, &gz);
-        DensityRateFactors df;
+        DensityRateFactorsOf<S> df;
         df.update(pa, prm.eos);
         df.gradRhoX = gx, df.gradRhoZ = gz;
         computeDensityRate<WendlandC2, DiffusionTerm::DeltaSPH>(pa, stencil, kernel, prm, df, D);
         computeDensityRate<WendlandC2, DiffusionTerm::MolteniColagrossi>(pa, stencil, kernel, prm,
                                                                          df, Dmc);
-        return std::vector<std::vector<double>>{ax, az, gx, gz, D, Dmc};
+        return std::vector<std::vector<double>>{
+            ax, az, {gx.begin(), gx.end()}, {gz.begin(), gz.end()}, D, Dmc};
     };
     const int before = omp_get_max_threads();
     const auto one = sums(1), two = sums(2), three = sums(3);
@@ -483,4 +514,8 @@ TEST(CellStencil, PassesDoNotDependOnTheThreadCount) {
         EXPECT_EQ(one[k], two[k]) << "sum " << k;
         EXPECT_EQ(one[k], three[k]) << "sum " << k;
     }
+}
+TEST(CellStencil, PassesDoNotDependOnTheThreadCount) {
+    checkPassesDoNotDependOnTheThreadCount<double>();
+    checkPassesDoNotDependOnTheThreadCount<float>();
 }

@@ -1,14 +1,17 @@
 #pragma once
 // Lanes: eight doubles computed as one (a GCC vector type: AVX-512 registers where the CPU
-// has them, two or four narrower ones otherwise), and the few operations the pair loops
-// need written so that one generic body serves a lane vector and a plain double alike:
-// the pair terms and kernels are templates over the value type, so the scalar path (tails,
+// has them, two or four narrower ones otherwise), FloatLanes: eight floats (the
+// single-precision interaction passes: half the register width for the same pairs, and
+// cheaper square roots and divisions), and the few operations the pair loops need written
+// so that one generic body serves a lane vector and a plain double or float alike: the
+// pair terms and kernels are templates over the value type, so the scalar path (tails,
 // tiny particle sets, rare terms) and the vector path compute the same formulas.
 // Why not the compiler's own vectoriser: on the pair loops' short runs (20-60 candidates)
 // its scalar remainder loops and per-loop reductions took more time than the vector body
 // (measured: 1.3x over the scalar list where explicit lanes give about 2x).
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 namespace nami {
 
@@ -21,40 +24,84 @@ typedef long long LaneMask __attribute__((vector_size(laneCount * sizeof(long lo
 typedef double UnalignedLanes
     __attribute__((vector_size(laneCount * sizeof(double)), aligned(alignof(double))));
 
-// p[0 .. laneCount) (any alignment), or p[0] for a double.
-template <class T> inline T loadLanes(const double* p);
-template <> inline double loadLanes<double>(const double* p) {
-    return *p;
-}
-template <> inline Lanes loadLanes<Lanes>(const double* p) {
-    return *reinterpret_cast<const UnalignedLanes*>(p);
+// Eight, not sixteen (one AVX-512 register): the runs of candidates are short (~20 at
+// h = 2 dx), and sixteen-lane blocks, more of their lanes empty, took 3 % longer on this
+// project's machine (dam break dx 0.02, one core: 4.62-4.78 s against 4.77-4.91 s).
+constexpr int floatLaneCount = 8;
+typedef float FloatLanes __attribute__((vector_size(floatLaneCount * sizeof(float))));
+typedef int FloatLaneMask __attribute__((vector_size(floatLaneCount * sizeof(int))));
+typedef float UnalignedFloatLanes
+    __attribute__((vector_size(floatLaneCount * sizeof(float)), aligned(alignof(float))));
+// The most lanes of any lane type (how far a block may reach past a run).
+constexpr int maxLaneCount = laneCount > floatLaneCount ? laneCount : floatLaneCount;
+
+// Of a value type T (double, Lanes, float, FloatLanes): its scalar, its lane count.
+template <class S, int Count> struct LaneTraitsOf {
+    using Scalar = S;
+    static constexpr int count = Count;
+};
+template <class T> struct LaneTraits;
+template <> struct LaneTraits<double> : LaneTraitsOf<double, 1> {};
+template <> struct LaneTraits<Lanes> : LaneTraitsOf<double, laneCount> {};
+template <> struct LaneTraits<float> : LaneTraitsOf<float, 1> {};
+template <> struct LaneTraits<FloatLanes> : LaneTraitsOf<float, floatLaneCount> {};
+template <class T> using ScalarOf = typename LaneTraits<T>::Scalar;
+template <class T> constexpr int lanesIn = LaneTraits<T>::count;
+// The lane vector of a scalar type.
+template <class S> using LanesOf = std::conditional_t<std::is_same_v<S, float>, FloatLanes, Lanes>;
+
+// p[0 .. lanesIn<T>) (any alignment), or p[0] for a scalar; p of T's scalar type.
+template <class T, class S> inline T loadLanes(const S* p) {
+    static_assert(std::is_same_v<S, ScalarOf<T>>, "lanes load from their own scalar type");
+    if constexpr (std::is_same_v<T, Lanes>)
+        return *reinterpret_cast<const UnalignedLanes*>(p);
+    else if constexpr (std::is_same_v<T, FloatLanes>)
+        return *reinterpret_cast<const UnalignedFloatLanes*>(p);
+    else
+        return *p;
 }
 
-// v into p[0 .. laneCount) (any alignment), or into p[0] for a double.
+// v into p[0 .. lanes) (any alignment), or into p[0] for a scalar.
 inline void storeLanes(double* p, double v) {
     *p = v;
 }
 inline void storeLanes(double* p, Lanes v) {
     *reinterpret_cast<UnalignedLanes*>(p) = v;
 }
+inline void storeLanes(float* p, float v) {
+    *p = v;
+}
+inline void storeLanes(float* p, FloatLanes v) {
+    *reinterpret_cast<UnalignedFloatLanes*>(p) = v;
+}
+
+// a - p[0 .. lanesIn<T>) (or a - p[0]), the differences taken in double and then rounded
+// to T's scalar: the pair loops' separations, exact whatever the coordinates' size (a
+// float position 30 m along a flume is only good to 2e-6 m).
+template <class T> inline T differenceLanes(double a, const double* p) {
+    if constexpr (std::is_same_v<T, FloatLanes>) {
+        static_assert(floatLaneCount == laneCount, "one block of doubles per block of floats");
+        return __builtin_convertvector(a - loadLanes<Lanes>(p), FloatLanes);
+    } else {
+        return T(a - loadLanes<std::conditional_t<std::is_same_v<T, float>, double, T>>(p));
+    }
+}
 
 // v in every lane.
-template <class T> inline T splat(double v) {
-    return T{} + v;
-}
-template <> inline double splat<double>(double v) {
-    return v;
+template <class T> inline T splat(ScalarOf<T> v) {
+    if constexpr (lanesIn<T> == 1)
+        return v;
+    else
+        return T{} + v;
 }
 
-// 0, 1, ..., laneCount - 1 (0 for a double).
+// 0, 1, ..., lanesIn<T> - 1 (0 for a scalar).
 template <class T> inline T laneIndex() {
-    Lanes v{};
-    for (int l = 0; l < laneCount; ++l)
-        v[l] = l;
+    T v{};
+    if constexpr (lanesIn < T >> 1)
+        for (int l = 0; l < lanesIn<T>; ++l)
+            v[l] = ScalarOf<T>(l);
     return v;
-}
-template <> inline double laneIndex<double>() {
-    return 0;
 }
 
 // Lane by lane: c ? a : b, for c a comparison of the same type's values.
@@ -64,11 +111,23 @@ inline double select(bool c, double a, double b) {
 inline Lanes select(LaneMask c, Lanes a, Lanes b) {
     return c ? a : b;
 }
+inline float select(bool c, float a, float b) {
+    return c ? a : b;
+}
+inline FloatLanes select(FloatLaneMask c, FloatLanes a, FloatLanes b) {
+    return c ? a : b;
+}
 
 inline double maxLanes(double a, double b) {
     return a > b ? a : b;
 }
 inline Lanes maxLanes(Lanes a, Lanes b) {
+    return a > b ? a : b;
+}
+inline float maxLanes(float a, float b) {
+    return a > b ? a : b;
+}
+inline FloatLanes maxLanes(FloatLanes a, FloatLanes b) {
     return a > b ? a : b;
 }
 
@@ -78,10 +137,16 @@ inline double minLanes(double a, double b) {
 inline Lanes minLanes(Lanes a, Lanes b) {
     return a < b ? a : b;
 }
+inline float minLanes(float a, float b) {
+    return a < b ? a : b;
+}
+inline FloatLanes minLanes(FloatLanes a, FloatLanes b) {
+    return a < b ? a : b;
+}
 // The smallest lane.
-inline double smallestLane(Lanes x) {
-    double s = x[0];
-    for (int l = 1; l < laneCount; ++l)
+template <class T> inline ScalarOf<T> smallestLane(T x) {
+    ScalarOf<T> s = x[0];
+    for (int l = 1; l < lanesIn<T>; ++l)
         s = s < x[l] ? s : x[l];
     return s;
 }
@@ -92,6 +157,15 @@ inline double sqrtLanes(double x) {
 inline Lanes sqrtLanes(Lanes x) {
     Lanes r = x;
     for (int l = 0; l < laneCount; ++l) // the compiler makes it vector square roots
+        r[l] = std::sqrt(x[l]);
+    return r;
+}
+inline float sqrtLanes(float x) {
+    return std::sqrt(x);
+}
+inline FloatLanes sqrtLanes(FloatLanes x) {
+    FloatLanes r = x;
+    for (int l = 0; l < floatLaneCount; ++l)
         r[l] = std::sqrt(x[l]);
     return r;
 }
@@ -106,6 +180,15 @@ inline double sumLanes(Lanes x) {
     for (int l = 0; l < laneCount; ++l)
         s += x[l];
     return s;
+}
+// (single-precision lanes: the last two added in double)
+inline double sumLanes(float x) {
+    return x;
+}
+inline double sumLanes(FloatLanes x) { // (halves added, then their halves: a fixed tree)
+    x += __builtin_shufflevector(x, x, 4, 5, 6, 7, 0, 1, 2, 3);
+    x += __builtin_shufflevector(x, x, 2, 3, 0, 1, 2, 3, 0, 1);
+    return double(x[0]) + double(x[1]);
 }
 
 } // namespace nami

@@ -4,9 +4,10 @@
 //   grad_a W_ab = (r_a - r_b) * gradFactor(|r_ab|)   (gradFactor = (dW/dr) / r)
 // References: Monaghan (1992) cubic spline; Wendland (1995) C2, 2-D normalisation
 // 7/(4 pi h^2) as in Dehnen & Aly (2012); Morris (1996) quintic spline 7/(478 pi h^2).
-// Each is written once, branch-free, as a template over the value type (a double or Lanes,
-// eight of them: core/Lanes.hpp), so the pair loops evaluate it for eight candidates at a
-// time; beyond the support it reads exactly 0.
+// Each is written once, branch-free, as a template over the value type (a double, Lanes:
+// eight of them, or FloatLanes: eight floats; core/Lanes.hpp), so the pair loops evaluate
+// it for a block of candidates at a time (the constants rounded to the lanes' precision);
+// beyond the support it reads exactly 0.
 #include "nami/core/Lanes.hpp"
 
 #include <algorithm>
@@ -23,11 +24,13 @@ namespace nami {
 template <class K> struct KernelEvaluation {
     double W(double r) const { return self().value(r); }
     Lanes W(Lanes r) const { return self().value(r); }
+    FloatLanes W(FloatLanes r) const { return self().value(r); }
     double gradFactor(double r) const { return self().gradShapeScale() * self().gradShape(r); }
     // gradFactor = gradShapeScale() * gradShape(r): the pair loops sum the shape and scale
     // the sums once per particle (a multiplication less per pair).
     double gradShape(double r) const { return self().shape(r); }
     Lanes gradShape(Lanes r) const { return self().shape(r); }
+    FloatLanes gradShape(FloatLanes r) const { return self().shape(r); }
     double gradShapeScale() const { return self().shapeScale(); }
 
 private:
@@ -44,18 +47,20 @@ struct CubicSpline : KernelEvaluation<CubicSpline> {
     // W = sigma (1 - 1.5 q^2 + 0.75 q^3) for q < 1, sigma (2 - q)^3 / 4 for 1 <= q < 2,
     // i.e. sigma ((2 - q)+^3 / 4 - (1 - q)+^3).
     template <class T> T value(T r) const {
-        const T q = r * invH;
+        using S = ScalarOf<T>;
+        const T q = r * S(invH);
         const T a = maxLanes(2 - q, splat<T>(0)), b = maxLanes(1 - q, splat<T>(0));
-        return sigma * (0.25 * a * a * a - b * b * b);
+        return S(sigma) * (S(0.25) * a * a * a - b * b * b);
     }
     // (dW/dr) / r = sigma / h * (3 (1 - q)+^2 - 0.75 (2 - q)+^2) / r, -> -3 sigma / h^2 as
     // q -> 0.
     double shapeScale() const { return sigma * invH; }
     template <class T> T shape(T r) const {
-        const T q = r * invH;
+        using S = ScalarOf<T>;
+        const T q = r * S(invH);
         const T a = maxLanes(2 - q, splat<T>(0)), b = maxLanes(1 - q, splat<T>(0));
-        return select(r > 0, (3 * b * b - 0.75 * a * a) / select(r > 0, r, splat<T>(1)),
-                      splat<T>(-3 * invH));
+        return select(r > 0, (3 * b * b - S(0.75) * a * a) / select(r > 0, r, splat<T>(1)),
+                      splat<T>(S(-3 * invH)));
     }
 };
 
@@ -70,14 +75,16 @@ struct WendlandC2 : KernelEvaluation<WendlandC2> {
 
     // (a = 0 from q = 2 on.)
     template <class T> T value(T r) const {
-        const T q = r * invH;
-        const T a = maxLanes(1 - 0.5 * q, splat<T>(0));
-        return sigma * a * a * a * a * (2 * q + 1);
+        using S = ScalarOf<T>;
+        const T q = r * S(invH);
+        const T a = maxLanes(1 - S(0.5) * q, splat<T>(0));
+        return S(sigma) * a * a * a * a * (2 * q + 1);
     }
     // dW/dq = -5 q (1 - q/2)^3 sigma, so (dW/dr)/r = -5 sigma (1 - q/2)^3 / h^2: no 1/r.
     double shapeScale() const { return gradScale; }
     template <class T> T shape(T r) const {
-        const T a = maxLanes(1 - 0.5 * r * invH, splat<T>(0));
+        using S = ScalarOf<T>;
+        const T a = maxLanes(1 - S(0.5) * r * S(invH), splat<T>(0));
         return a * a * a;
     }
 };
@@ -95,7 +102,7 @@ struct QuinticSpline : KernelEvaluation<QuinticSpline> {
         T a, b, c;
         pieces(r, a, b, c);
         const T a2 = a * a, b2 = b * b, c2 = c * c;
-        return sigma * (a2 * a2 * a - 6 * b2 * b2 * b + 15 * c2 * c2 * c);
+        return ScalarOf<T>(sigma) * (a2 * a2 * a - 6 * b2 * b2 * b + 15 * c2 * c2 * c);
     }
     // (dW/dr) / r = sigma / h * (-5 a^4 + 30 b^4 - 75 c^4) / r (0 at r = 0, where the
     // gradient's r_ab vanishes anyway).
@@ -110,7 +117,7 @@ struct QuinticSpline : KernelEvaluation<QuinticSpline> {
 
 private:
     template <class T> void pieces(T r, T& a, T& b, T& c) const { // (3 - q)+, (2 - q)+, (1 - q)+
-        const T q = r * invH;
+        const T q = r * ScalarOf<T>(invH);
         a = maxLanes(3 - q, splat<T>(0)), b = maxLanes(2 - q, splat<T>(0));
         c = maxLanes(1 - q, splat<T>(0));
     }

@@ -39,12 +39,14 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
             fluid += fluidBefore[std::size_t(r.last[k])] - fluidBefore[std::size_t(r.first[k])];
         cellHasFluid_[std::size_t(c)] = fluid > 0;
     }
-    cellOf_.resize(std::size_t(n)), fluid_.resize(std::size_t(n));
+    cellOf_.resize(std::size_t(n)), fluid_.resize(std::size_t(n)),
+        fluidSingle_.resize(std::size_t(n));
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
         const std::size_t k = std::size_t(i);
         cellOf_[k] = cells.cellOf(x[k], z[k]);
         fluid_[k] = type[k] == 0 ? 1.0 : 0.0;
+        fluidSingle_[k] = float(fluid_[k]);
     }
     long disordered = 0;
 #pragma omp parallel for schedule(static) reduction(+ : disordered)
@@ -86,7 +88,7 @@ void CellStencil::buildBands(const CellList& cells) {
     const int work = std::max(64, activeBefore[std::size_t(n)] / 64);
     auto separates = [&](int firstLine, int endLine) { // see bands()
         return endLine - firstLine >= 3 &&
-               cells.lineStart(endLine) - cells.lineStart(firstLine + 2) >= 8;
+               cells.lineStart(endLine) - cells.lineStart(firstLine + 2) >= maxLaneCount;
     };
     bands_.assign(1, 0);
     int first = 0; // the open band's first line

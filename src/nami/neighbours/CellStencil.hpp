@@ -26,6 +26,7 @@
 #include <memory>
 #include <omp.h>
 #include <thread>
+#include <type_traits>
 #include <vector>
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -62,10 +63,10 @@ public:
     // The candidates of particle i (itself among them).
     const Runs& runs(std::size_t i) const { return cellRuns_[std::size_t(cellOf_[i])]; }
     // The bands: band k holds the particles [bands()[k], bands()[k + 1]). Each band spans
-    // at least three lines and holds at least eight particles beyond its first two lines
-    // (so that the blocks of a band's later runs, which may read up to seven particles past
-    // a run, stop short of the band after next), and about 1/64 of the particles with
-    // something to sum (fluid, and walls with fluid in reach).
+    // at least three lines and holds at least maxLaneCount (8) particles beyond its first
+    // two lines (so that the blocks of a band's later runs, which may read up to seven
+    // particles past a run, stop short of the band after next), and about 1/64 of the particles
+    // with something to sum (fluid, and walls with fluid in reach).
     const std::vector<int>& bands() const { return bands_; }
     // The estimated work of the bands before band k (bandWorkBefore()[k], k up to the band
     // count): the blocks of later candidates of their particles with something to sum, and
@@ -88,12 +89,20 @@ public:
     // 1 for a fluid particle, 0 for a wall's, per particle: the loops' weight for the
     // terms between fluid particles only (no branch on the type per candidate).
     const double* fluidWeight() const { return fluid_.data(); }
+    // The same as S (double or float: the passes' precision).
+    template <class S> const S* fluidWeightAs() const {
+        if constexpr (std::is_same_v<S, float>)
+            return fluidSingle_.data();
+        else
+            return fluid_.data();
+    }
     // Frees the memory; build() makes it again.
     void release() {
         std::vector<int>().swap(cellOf_);
         std::vector<Runs>().swap(cellRuns_);
         std::vector<char>().swap(cellHasFluid_);
         std::vector<double>().swap(fluid_);
+        std::vector<float>().swap(fluidSingle_);
         std::vector<int>().swap(bands_);
         std::vector<double>().swap(bandWorkBefore_);
         std::vector<int>().swap(countBefore_);
@@ -104,6 +113,7 @@ private:
     std::vector<Runs> cellRuns_;
     std::vector<char> cellHasFluid_;
     std::vector<double> fluid_;
+    std::vector<float> fluidSingle_;
     std::vector<int> bands_;
     std::vector<double> bandWorkBefore_;
     std::vector<int> countBefore_; // the builds' scratch, kept for the next build
@@ -131,7 +141,7 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
     const std::unique_ptr<std::atomic<bool>[]> done(new std::atomic<bool>[std::size_t(count)]);
     for (int k = 0; k < count; ++k)
         done[std::size_t(k)].store(false, std::memory_order_relaxed);
-    auto run = [&](int k) {
+    auto run = [&](int k) __attribute__((noinline)) {
         for (int i = bands[std::size_t(k)]; i < bands[std::size_t(k) + 1]; ++i)
             visit(i);
         done[std::size_t(k)].store(true, std::memory_order_release);
@@ -202,59 +212,69 @@ template <class Body> void forEachParticle(const CellStencil* cells, int n, Body
 
 // The weights of a block whose lanes from k on (lanesBefore: before k) are taken: 1 in
 // those lanes, 0 in the others, read from a table (one load, where comparing lane indices
-// took several operations per block).
-alignas(64) inline constexpr double laneWeightTable[3 * laneCount] = {
-    0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0};
-inline Lanes lanesFrom(int k) { // 0 <= k <= laneCount
-    return loadLanes<Lanes>(laneWeightTable + laneCount - k);
+// took several operations per block). V: Lanes or FloatLanes.
+template <class S, int L> struct LaneWeightTable {
+    alignas(64) S weights[3 * L];
+    constexpr LaneWeightTable() : weights{} {
+        for (int l = L; l < 2 * L; ++l)
+            weights[l] = 1;
+    }
+};
+template <class V>
+alignas(64) inline constexpr LaneWeightTable<ScalarOf<V>, lanesIn<V>> laneWeightTable{};
+template <class V> inline V lanesFrom(int k) { // 0 <= k <= lanesIn<V>
+    return loadLanes<V>(laneWeightTable<V>.weights + lanesIn<V> - k);
 }
-inline Lanes lanesBefore(int k) { // 0 <= k <= laneCount
-    return loadLanes<Lanes>(laneWeightTable + 2 * laneCount - k);
+template <class V> inline V lanesBefore(int k) { // 0 <= k <= lanesIn<V>
+    return loadLanes<V>(laneWeightTable<V>.weights + 2 * lanesIn<V> - k);
 }
 // The block from t0 with the candidates [j0, j1) taken.
-inline Lanes lanesBetween(int t0, int j0, int j1) {
-    const Lanes index = splat<Lanes>(t0) + laneIndex<Lanes>();
-    return select(index >= splat<Lanes>(j0) && index < splat<Lanes>(j1), splat<Lanes>(1),
-                  splat<Lanes>(0));
+template <class V> inline V lanesBetween(int t0, int j0, int j1) {
+    using S = ScalarOf<V>;
+    const V index = splat<V>(S(t0)) + laneIndex<V>();
+    return select(index >= splat<V>(S(j0)) && index < splat<V>(S(j1)), splat<V>(1), splat<V>(0));
 }
 
 // Visits candidates [j0, j1) in whole blocks, body(b0, 1 in every lane), from j0 on;
-// returns where the rest begins (j1: none left). With fewer than laneCount particles in
-// all, each candidate alone: body(b, 1.0).
-template <class Body>
+// returns where the rest begins (j1: none left). With fewer than lanesIn<V> particles in
+// all, each candidate alone: body(b, 1), a scalar.
+template <class V, class Body>
 [[gnu::always_inline]] inline int forEachWholeBlock(int j0, int j1, int n, Body& body) {
-    if (n < laneCount) {
+    constexpr int L = lanesIn<V>;
+    if (n < L) {
         for (int b = j0; b < j1; ++b)
-            body(b, 1.0);
+            body(b, ScalarOf<V>(1));
         return j1;
     }
     int b0 = j0;
-    for (; b0 + laneCount <= j1; b0 += laneCount)
-        body(b0, splat<Lanes>(1));
+    for (; b0 + L <= j1; b0 += L)
+        body(b0, splat<V>(1));
     return b0;
 }
 
-// Visits one particle's candidates in blocks of laneCount consecutive particles:
-// body(b0, weight) with weight a Lanes: candidates b0 .. b0 + laneCount - 1, weight 1 in
-// the lanes to take, 0 in the others (a run's last candidates are visited as the run's
-// last full block, the part already visited weighted 0). With fewer than laneCount
-// particles in all, body(b, 1.0): one candidate, weight a double. The body is a generic
-// lambda; accumulate() adds its values to Lanes sums either way.
+// Visits one particle's candidates in blocks of lanesIn<V> consecutive particles (V: Lanes,
+// eight doubles, or FloatLanes, eight floats): body(b0, weight) with weight a V:
+// candidates b0 .. b0 + lanesIn<V> - 1, weight 1 in the lanes to take, 0 in the others (a
+// run's last candidates are visited as the run's last full block, the part already visited
+// weighted 0). With fewer than lanesIn<V> particles in all, body(b, 1): one candidate,
+// weight a scalar. The body is a generic lambda; accumulate() adds its values to lane sums
+// either way.
 // (Always inlined: called as a function, its body's sums go through memory; GCC's
 // heuristics left it out of line once the momentum pass grew by a few operations, and
 // that pass took 50 % longer.)
-template <class Body>
+template <class V = Lanes, class Body>
 [[gnu::always_inline]] inline void forEachCandidateBlock(const CellStencil::Runs& runs, int n,
                                                          Body&& body) {
+    constexpr int L = lanesIn<V>;
     for (int r = 0; r < runs.count; ++r) {
         const int j0 = runs.first[r], j1 = runs.last[r];
-        const int b0 = forEachWholeBlock(j0, j1, n, body);
+        const int b0 = forEachWholeBlock<V>(j0, j1, n, body);
         if (b0 == j1) continue;
-        if (j1 >= laneCount) {
-            body(j1 - laneCount, lanesFrom(b0 - (j1 - laneCount)));
+        if (j1 >= L) {
+            body(j1 - L, lanesFrom<V>(b0 - (j1 - L)));
             continue;
         }
-        body(0, lanesBetween(0, b0, j1)); // (a run near the start of memory)
+        body(0, lanesBetween<V>(0, b0, j1)); // (a run near the start of memory)
     }
 }
 // The same over the candidates after particle a in memory: the rest of its own run (from
@@ -263,56 +283,61 @@ template <class Body>
 // writes to the candidates' sums too, so a run's last candidates are visited as a block
 // from the first not yet visited, the lanes past the run weighted 0: no block reaches back
 // before the run's start (into particles another band may be writing). At the end of
-// memory, where such a block would read past the particles, it is the last eight instead.
-template <class Body>
+// memory, where such a block would read past the particles, it is the last lanesIn<V>
+// instead.
+template <class V = Lanes, class Body>
 [[gnu::always_inline]] inline void forEachLaterCandidateBlock(const CellStencil::Runs& runs, int a,
                                                               int n, Body&& body) {
+    constexpr int L = lanesIn<V>;
     int own = 0;
     while (runs.last[own] <= a)
         ++own;
     for (int r = own; r < runs.count; ++r) {
         const int j0 = r == own ? a + 1 : runs.first[r], j1 = runs.last[r];
-        const int b0 = forEachWholeBlock(j0, j1, n, body);
+        const int b0 = forEachWholeBlock<V>(j0, j1, n, body);
         if (b0 >= j1) continue;
-        if (b0 + laneCount <= n) {
-            body(b0, lanesBefore(j1 - b0));
+        if (b0 + L <= n) {
+            body(b0, lanesBefore<V>(j1 - b0));
             continue;
         }
-        body(n - laneCount, lanesBetween(n - laneCount, b0, j1));
+        body(n - L, lanesBetween<V>(n - L, b0, j1));
     }
 }
-// v added to (subtracted from) the sums at p[0 .. laneCount), or at p[0] for a double.
-inline void addTo(double* p, double v) {
-    *p += v;
+// v added to (subtracted from) the sums at p[0 .. lanes), or at p[0] for a scalar; p of
+// v's scalar type.
+template <class T> inline void addTo(ScalarOf<T>* p, T v) {
+    if constexpr (lanesIn<T> == 1)
+        *p += v;
+    else
+        storeLanes(p, loadLanes<T>(p) + v);
 }
-inline void addTo(double* p, Lanes v) {
-    storeLanes(p, loadLanes<Lanes>(p) + v);
-}
-inline void subtractFrom(double* p, double v) {
-    *p -= v;
-}
-inline void subtractFrom(double* p, Lanes v) {
-    storeLanes(p, loadLanes<Lanes>(p) - v);
+template <class T> inline void subtractFrom(ScalarOf<T>* p, T v) {
+    if constexpr (lanesIn<T> == 1)
+        *p -= v;
+    else
+        storeLanes(p, loadLanes<T>(p) - v);
 }
 // The lane-by-lane minimum with the values at p, kept there.
-inline void keepSmallestAt(double* p, double v) {
-    *p = minLanes(*p, v);
+template <class T> inline void keepSmallestAt(ScalarOf<T>* p, T v) {
+    if constexpr (lanesIn<T> == 1)
+        *p = minLanes(*p, v);
+    else
+        storeLanes(p, minLanes(loadLanes<T>(p), v));
 }
-inline void keepSmallestAt(double* p, Lanes v) {
-    storeLanes(p, minLanes(loadLanes<Lanes>(p), v));
-}
-inline void accumulate(Lanes& sum, Lanes v) {
-    sum += v;
-}
-inline void accumulate(Lanes& sum, double v) {
-    sum[0] += v;
+// v added to the lane sums: lane by lane, or a scalar to lane 0.
+template <class V, class T> inline void accumulate(V& sum, T v) {
+    static_assert(std::is_same_v<ScalarOf<V>, ScalarOf<T>>, "sums of one precision");
+    if constexpr (lanesIn<T> == 1)
+        sum[0] += v;
+    else
+        sum += v;
 }
 // The lane-by-lane minimum, the same way.
-inline void keepSmallest(Lanes& smallest, Lanes v) {
-    smallest = minLanes(smallest, v);
-}
-inline void keepSmallest(Lanes& smallest, double v) {
-    smallest[0] = minLanes(smallest[0], v);
+template <class V, class T> inline void keepSmallest(V& smallest, T v) {
+    if constexpr (lanesIn<T> == 1)
+        smallest[0] = minLanes(smallest[0], v);
+    else
+        smallest = minLanes(smallest, v);
 }
 
 } // namespace nami

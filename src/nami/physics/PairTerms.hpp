@@ -10,10 +10,12 @@
 namespace nami {
 
 // Monaghan's artificial viscosity Pi_ab (zero for separating pairs).
+// (h, alpha, beta in the lanes' precision)
 template <class T>
-inline T artificialViscosity(T vDotR, T r2, double h, T cMean, T rhoMean, double alpha,
-                             double beta) {
-    const T mu = h * vDotR / (r2 + 0.01 * h * h);
+inline T artificialViscosity(T vDotR, T r2, ScalarOf<T> h, T cMean, T rhoMean, ScalarOf<T> alpha,
+                             ScalarOf<T> beta) {
+    using S = ScalarOf<T>;
+    const T mu = h * vDotR / (r2 + S(0.01 * h * h));
     return select(vDotR < 0, (-alpha * cMean * mu + beta * mu * mu) / rhoMean, splat<T>(0));
 }
 

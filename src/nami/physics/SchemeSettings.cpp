@@ -35,12 +35,13 @@ std::string SchemeSettings::describe() const {
         s << "radius " << contactRadius << " dx";
     else
         s << "off";
+    s << ", precision " << (singlePrecision ? "single" : "double");
     return s.str();
 }
 
 SchemeSettings readSchemeSettings(const Dictionary& d, double dx) {
     d.checkKeywords({"scheme", "kernel", "h", "hdx", "kernelRadius", "momentum", "integrator",
-                     "artificialViscosity", "densityDiffusion", "wallContact"});
+                     "artificialViscosity", "densityDiffusion", "wallContact", "precision"});
     SchemeSettings s;
     s.preset = d.getChoiceOrDefault("scheme", {"paper", "standard"}, "paper");
     if (s.preset == "standard") {
@@ -98,6 +99,8 @@ SchemeSettings readSchemeSettings(const Dictionary& d, double dx) {
     } else if (d.found("wallContact") && !d.get<bool>("wallContact")) {
         s.contactRadius = 0;
     }
+    s.singlePrecision =
+        d.getChoiceOrDefault("precision", {"double", "single"}, "double") == "single";
     return s;
 }
 

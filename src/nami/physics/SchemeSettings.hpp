@@ -20,6 +20,12 @@
 //   wallContact   yes | no | { radius 0.7; }     short-range push of a fluid particle off a
 //                                                 wall particle closer than radius x dx
 //                                                 (PairTerms.hpp); default yes, radius 0.7
+//   precision     double | single   the pair passes' arithmetic (default double; single:
+//                                   floats, half the register width and cheaper square roots
+//                                   and divisions, separations and density differences kept
+//                                   exact, positions, velocities, densities and time double;
+//                                   solver/Interactions.hpp; not the default: see
+//                                   tutorials/verticalSeawall/README.md, 60 s runs)
 //
 //   preset   momentum          integrator          alpha  delta
 //   paper    energyConserving  symplecticEuler     0      0
@@ -44,6 +50,7 @@ struct SchemeSettings {
     double delta = 0;           // density diffusion (0: off)
     DiffusionModel diffusionModel = DiffusionModel::MolteniColagrossi;
     double contactRadius = 0.7; // wall contact radius / dx (0: off)
+    bool singlePrecision = false; // the pair passes' arithmetic in float
 
     std::string momentumName() const;
     std::string integratorName() const;

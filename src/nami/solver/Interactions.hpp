@@ -92,15 +92,70 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
         if (type[w] != 0) pa.p[w] = newP[w], pa.rho[w] = prm.eos.density(newP[w]);
 }
 
+// The precision of the pair passes' arithmetic, S (double or float), and their arrays in it.
+// In single precision (FloatLanes: eight floats a block) the passes take:
+// - separations r_a - r_b from the double positions, the difference rounded once
+//   (differenceLanes: exact whatever the coordinates' size);
+// - densities as rho - rho0 (the differences rho_b - rho_a of the density diffusion and the
+//   density gradient keep their digits: rho to 1e-7 of 1000 would leave 6e-5 kg/m3);
+// - everything else (velocities, masses, pressures, volumes, the kernel) rounded to float,
+//   relative error 6e-8 a term, far below the method's own (Sum_b V_b grad W_ab, 0 on a
+//   lattice, is ~0.1 / h off it);
+// - each particle's own sums in float lanes, added in double at its end; the sums for the
+//   later particles in float arrays (a few tens of terms each).
+// Positions, velocities, densities and the time integration stay double.
+// The particles' state as a pass reads it in S: velocities, masses and densities (as
+// rho - rhoRef, rhoRef = rho0 in single precision, 0 in double); in double precision the
+// fields themselves, in single the copies in the pass's factors f (sized here, each
+// particle's filled by fill(a) in the pass's first loop).
+template <class S> struct StateInPrecision {
+    static constexpr bool single = std::is_same_v<S, float>;
+    const Particles& pa;
+    double rhoRef;
+    S *vxCopy = nullptr, *vzCopy = nullptr, *mCopy = nullptr, *rhoCopy = nullptr;
+    const S *vx, *vz, *m, *rho;
+    template <class Factors>
+    StateInPrecision(const Particles& particles, const TaitEos& eos, Factors& f)
+        : pa(particles), rhoRef(single ? eos.rho0 : 0.0) {
+        if constexpr (single) {
+            for (std::vector<S>* copy : {&f.vx, &f.vz, &f.m, &f.rho})
+                copy->resize(pa.size());
+            vxCopy = f.vx.data(), vzCopy = f.vz.data(), mCopy = f.m.data(), rhoCopy = f.rho.data();
+            vx = vxCopy, vz = vzCopy, m = mCopy, rho = rhoCopy;
+        } else {
+            vx = pa.vx.data(), vz = pa.vz.data(), m = pa.m.data(), rho = pa.rho.data();
+        }
+    }
+    void fill(int a) const {
+        if constexpr (single) {
+            const std::size_t i = std::size_t(a);
+            vxCopy[i] = S(pa.vx[i]), vzCopy[i] = S(pa.vz[i]);
+            mCopy[i] = S(pa.m[i]), rhoCopy[i] = S(pa.rho[i] - rhoRef);
+        }
+    }
+};
+// Where the pass sums: 'out' itself in double precision, 'scratch' in single (copied into
+// 'out' by the pass's last loop).
+template <class S> S* sumsInPrecision(std::vector<double>& out, std::vector<S>& scratch) {
+    if constexpr (std::is_same_v<S, double>) {
+        return out.data();
+    } else {
+        scratch.resize(out.size());
+        return scratch.data();
+    }
+}
+
 // Per-particle inputs of the pair loops, computed once per pass (O(N), not O(pairs)):
 // volume m / rho, p / rho^2, c.
 // The momentum pass's per-particle sums besides the acceleration's own: the smallest r^2 to a
 // wall particle, and the density gradient's (delta-SPH only); the pressure each particle
-// brings to its pairs.
-struct ParticleFactors {
-    std::vector<double> volume, pOverRho2, soundSpeed;
-    std::vector<double> pairPressure, nearestWall;
-    std::vector<double> gradientSums[5]; // bxx, bxz, bzz, sx, sz (DensityGradientSums)
+// brings to its pairs. In single precision also the pass's copies of the particles' state and
+// its sums (see StateInPrecision). S: the passes' precision.
+template <class S> struct ParticleFactorsOf {
+    std::vector<S> volume, pOverRho2, soundSpeed;
+    std::vector<S> pairPressure, nearestWall;
+    std::vector<S> gradientSums[5];            // bxx, bxz, bzz, sx, sz (DensityGradientSums)
+    std::vector<S> vx, vz, rho, m, sumX, sumZ; // (single precision only)
     // (each thread over its particleRange of 'cells')
     void update(const Particles& pa, const TaitEos& eos, bool needSoundSpeed,
                 const CellStencil* cells = nullptr) {
@@ -109,12 +164,13 @@ struct ParticleFactors {
         forEachParticle(cells, int(pa.size()), [&](int a) {
             const std::size_t i = std::size_t(a);
             const double invRho = 1 / pa.rho[i];
-            volume[i] = pa.m[i] * invRho;
-            pOverRho2[i] = pa.p[i] * invRho * invRho;
-            if (needSoundSpeed) soundSpeed[i] = eos.soundSpeed(pa.rho[i]);
+            volume[i] = S(pa.m[i] * invRho);
+            pOverRho2[i] = S(pa.p[i] * invRho * invRho);
+            if (needSoundSpeed) soundSpeed[i] = S(eos.soundSpeed(pa.rho[i]));
         });
     }
 };
+using ParticleFactors = ParticleFactorsOf<double>;
 
 // The wall-contact push (cx, cz) of fluid particle a, turned onto the wall's outward normal
 // n = -grad sum_w W(r_aw) (the gradient of the wall particles' kernel sum, smooth along a
@@ -211,41 +267,50 @@ inline bool hasFluidNeighbour(int a, const CellStencil::Runs& runs, int n, const
 // forEachInBands): the pair's force acts on both particles, equal and opposite in the paper's form
 // (m_a a_a = -m_b a_b), and is summed for a in registers and for b in ax, az; a wall particle
 // visits its later fluid neighbours for their share, its own sums are dropped.
-template <class K, MomentumForm M, bool Viscous, bool Gradient = false>
+// S, the precision of the pass's arithmetic, from the factors (ParticleFactorsOf<S>).
+template <class K, MomentumForm M, bool Viscous, bool Gradient = false, class S = double>
 double computeAcceleration(const Particles& pa, const CellStencil& cells, const K& kernel,
-                           const InteractionParams& prm, ParticleFactors& f,
+                           const InteractionParams& prm, ParticleFactorsOf<S>& f,
                            std::vector<double>& ax, std::vector<double>& az, long& contacts,
                            const std::vector<double>* releaseVx = nullptr,
                            const std::vector<double>* releaseVz = nullptr,
-                           std::vector<double>* gradRhoX = nullptr,
-                           std::vector<double>* gradRhoZ = nullptr) {
+                           std::vector<S>* gradRhoX = nullptr, std::vector<S>* gradRhoZ = nullptr) {
+    using V = LanesOf<S>;
+    constexpr bool single = std::is_same_v<S, float>;
     const int n = int(pa.size());
+    const std::size_t size = pa.size();
     const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
     const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
     const double* uRelease = releaseVx ? releaseVx->data() : vx;
     const double* wRelease = releaseVz ? releaseVz->data() : vz;
-    const double *__restrict p = pa.p.data(), *__restrict m = pa.m.data();
-    const double* __restrict rho = pa.rho.data(), * __restrict volume = f.volume.data();
-    const double* __restrict pOverRho2 = f.pOverRho2.data();
-    const double* __restrict c = f.soundSpeed.data();
+    const double* __restrict p = pa.p.data(), * __restrict rho = pa.rho.data();
+    const StateInPrecision<S> state(pa, prm.eos, f);
+    const S* __restrict vxS = state.vx, * __restrict vzS = state.vz;
+    const S* __restrict mS = state.m, * __restrict rhoS = state.rho;
+    const S* __restrict volume = f.volume.data();
+    const S* __restrict pOverRho2 = f.pOverRho2.data();
+    const S* __restrict c = f.soundSpeed.data();
     const int* __restrict type = pa.type.data();
-    const double* __restrict fluid = cells.fluidWeight();
+    const double* __restrict fluidD = cells.fluidWeight();
+    const S* __restrict fluid = cells.fluidWeightAs<S>();
     constexpr bool ec = M == MomentumForm::EnergyConserving;
-    const double h = kernel.h, alpha = prm.alpha, beta = prm.beta;
+    const S h = S(kernel.h), alpha = S(prm.alpha), beta = S(prm.beta), rhoRefS = S(state.rhoRef);
     const double r0 = prm.contactRadius, r02 = r0 * r0, strength = prm.contactStrength;
     const double dampingRate = r0 > 0 ? 2 * std::sqrt(2 * strength / r0) : 0; // 2 sqrt2 c0/r0
     const double radius2 = kernel.radius() * kernel.radius();
     const double scale = kernel.gradShapeScale();
-    constexpr double farAway = 1e300; // [m^2]
-    f.pairPressure.resize(pa.size()), f.nearestWall.resize(pa.size());
+    constexpr S farAway = single ? S(1e30) : S(1e300); // [m^2]
+    f.pairPressure.resize(size), f.nearestWall.resize(size);
     if constexpr (Gradient)
-        for (std::vector<double>& sums : f.gradientSums)
-            sums.resize(pa.size());
-    double* __restrict pairP = f.pairPressure.data();
-    double* __restrict nearest = f.nearestWall.data(); // the smallest r^2 to a wall particle
-    double* __restrict sx = ax.data(); // (sums of the kernel gradient's shape times the pair's
-    double* __restrict sz = az.data(); // term: scaled once at the end)
-    double* __restrict gb[5] = {};
+        for (std::vector<S>& sums : f.gradientSums)
+            sums.resize(size);
+    S* __restrict pairP = f.pairPressure.data();
+    S* __restrict nearest = f.nearestWall.data();   // the smallest r^2 to a wall particle
+    S* __restrict sx = sumsInPrecision(ax, f.sumX); // (sums of the kernel gradient's shape times
+    S* __restrict sz = sumsInPrecision(az, f.sumZ); // the pair's term: scaled once at the end)
+    double* accX = ax.data();                       // (the same array as sx in double precision)
+    double* accZ = az.data();
+    S* __restrict gb[5] = {};
     if constexpr (Gradient) {
         for (int k = 0; k < 5; ++k)
             gb[k] = f.gradientSums[k].data();
@@ -262,29 +327,33 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     forEachParticle(&cells, n, [&](int a) {
         const bool drop =
             type[a] == 0 && p[a] < 0 &&
-            !hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluid, radius2);
-        pairP[a] = drop ? 0.0 : ec ? p[a] : pOverRho2[a];
+            !hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluidD, radius2);
+        pairP[a] = drop ? S(0) : ec ? S(p[a]) : pOverRho2[a];
         sx[a] = sz[a] = 0, nearest[a] = farAway;
         if constexpr (Gradient)
             for (int k = 0; k < 5; ++k)
                 gb[k][a] = 0;
+        state.fill(a);
     });
 
-    forEachInBands(cells, [&](int a) {
-        const bool aFluid = type[a] == 0;
-        if (!aFluid && !cells.fluidAmong(std::size_t(a))) return;
-        const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], rhoA = rho[a];
-        const double pA = pairP[a], mA = m[a], volumeA = volume[a];
-        const double fluidA = aFluid ? 1.0 : 0.0;
-        const double cA = Viscous ? c[a] : 0;
-        Lanes sxA{}, szA{}, bxx{}, bxz{}, bzz{}, gsx{}, gsz{};
-        Lanes nearestA = splat<Lanes>(farAway);
-        forEachLaterCandidateBlock(
-            cells.runs(std::size_t(a)), a, n,
-            [=, &sxA, &szA, &bxx, &bxz, &bzz, &gsx, &gsz, &nearestA](int b0, auto weight)
-                [[gnu::always_inline]] {
+    forEachInBands(
+        cells, [&](int a) __attribute__((always_inline)) {
+            const bool aFluid = type[a] == 0;
+            if (!aFluid && !cells.fluidAmong(std::size_t(a))) return;
+            const double xa = x[a], za = z[a];
+            const S vxa = vxS[a], vza = vzS[a], rhoA = rhoS[a];
+            const S pA = pairP[a], mA = mS[a], volumeA = volume[a];
+            const S fluidA = aFluid ? 1 : 0;
+            const S cA = Viscous ? c[a] : 0;
+            V sxA{}, szA{}, bxx{}, bxz{}, bzz{}, gsx{}, gsz{};
+            V nearestA = splat<V>(farAway);
+            forEachLaterCandidateBlock<V>(
+                cells.runs(std::size_t(a)), a, n,
+                [ =, &sxA, &szA, &bxx, &bxz, &bzz, &gsx, &gsz, &
+                  nearestA ](int b0, auto weight) __attribute__((always_inline)) {
                     using T = decltype(weight);
-                    const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
+                    const T dx = differenceLanes<T>(xa, x + b0),
+                            dz = differenceLanes<T>(za, z + b0);
                     const T r2 = dx * dx + dz * dz;
                     const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
                     const T fluidB = loadLanes<T>(fluid + b0);
@@ -297,17 +366,17 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                     if constexpr (ec)
                         qA = P * loadLanes<T>(volume + b0), qB = P * volumeA;
                     else
-                        qA = P * loadLanes<T>(m + b0), qB = P * mA;
+                        qA = P * loadLanes<T>(mS + b0), qB = P * mA;
                     if constexpr (Viscous) {
-                        const T vDotR =
-                            (vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz;
-                        const T rhoB = loadLanes<T>(rho + b0), mB = loadLanes<T>(m + b0);
+                        const T vDotR = (vxa - loadLanes<T>(vxS + b0)) * dx +
+                                        (vza - loadLanes<T>(vzS + b0)) * dz;
+                        const T rhoB = loadLanes<T>(rhoS + b0), mB = loadLanes<T>(mS + b0);
                         const T Pi =
                             (fluidA * fluidB) *
-                            artificialViscosity(vDotR, r2, h, 0.5 * (cA + loadLanes<T>(c + b0)),
-                                                0.5 * (rhoA + rhoB), alpha, beta);
+                            artificialViscosity(vDotR, r2, h, S(0.5) * (cA + loadLanes<T>(c + b0)),
+                                                rhoRefS + S(0.5) * (rhoA + rhoB), alpha, beta);
                         if constexpr (ec)
-                            qA += Pi * (rhoA * mB), qB += Pi * (rhoB * mA);
+                            qA += Pi * ((rhoRefS + rhoA) * mB), qB += Pi * ((rhoRefS + rhoB) * mA);
                         else
                             qA += Pi * mB, qB += Pi * mA;
                     }
@@ -319,7 +388,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                     if constexpr (Gradient) { // fluid pairs only; b's sums as a's with r_ba r_ba^T
                         const T FVB = F * fluidB * loadLanes<T>(volume + b0),
                                 FVA = F * (fluidA * volumeA);
-                        const T dRho = loadLanes<T>(rho + b0) - rhoA;
+                        const T dRho = loadLanes<T>(rhoS + b0) - rhoA;
                         const T dxx = dx * dx, dxz = dx * dz, dzz = dz * dz;
                         accumulate(bxx, -FVB * dxx), accumulate(bxz, -FVB * dxz),
                             accumulate(bzz, -FVB * dzz);
@@ -334,17 +403,19 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                     else
                         keepSmallestAt(nearest + b0, select(weight > 0, r2, splat<T>(farAway)));
                 });
-        if (!aFluid) return;
-        sx[a] += sumLanes(sxA), sz[a] += sumLanes(szA);
-        nearest[a] = minLanes(nearest[a], smallestLane(nearestA));
-        if constexpr (Gradient) {
-            gb[0][a] += sumLanes(bxx), gb[1][a] += sumLanes(bxz), gb[2][a] += sumLanes(bzz);
-            gb[3][a] += sumLanes(gsx), gb[4][a] += sumLanes(gsz);
-        }
-    });
+            if (!aFluid) return;
+            sx[a] = S(sx[a] + sumLanes(sxA)), sz[a] = S(sz[a] + sumLanes(szA));
+            nearest[a] = minLanes(nearest[a], smallestLane(nearestA));
+            if constexpr (Gradient) {
+                S* const sums[5] = {gb[0] + a, gb[1] + a, gb[2] + a, gb[3] + a, gb[4] + a};
+                const V lanes[5] = {bxx, bxz, bzz, gsx, gsz};
+                for (int k = 0; k < 5; ++k)
+                    *sums[k] = S(*sums[k] + sumLanes(lanes[k]));
+            }
+        });
 
-    double* gx = Gradient ? gradRhoX->data() : nullptr;
-    double* gz = Gradient ? gradRhoZ->data() : nullptr;
+    S* gx = Gradient ? gradRhoX->data() : nullptr;
+    S* gz = Gradient ? gradRhoZ->data() : nullptr;
     double maxA2 = 0;
     long touched = 0;
 #pragma omp parallel reduction(max : maxA2) reduction(+ : touched)
@@ -353,7 +424,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
             particleRange(&cells, n, omp_get_thread_num(), omp_get_num_threads());
         for (int a = begin; a < end; ++a) {
             if (type[a] != 0) {
-                sx[a] = sz[a] = 0; // (sx, sz are ax, az)
+                accX[a] = accZ[a] = 0;
                 if constexpr (Gradient)
                     gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
                 continue;
@@ -363,7 +434,9 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                 grad.bxx = scale * gb[0][a], grad.bxz = scale * gb[1][a],
                 grad.bzz = scale * gb[2][a];
                 grad.sx = scale * gb[3][a], grad.sz = scale * gb[4][a];
-                grad.solve(gx[a], gz[a]);
+                double gxa, gza;
+                grad.solve(gxa, gza);
+                gx[a] = S(gxa), gz[a] = S(gza);
             }
             double cx = 0, cz = 0;
             if (nearest[a] < r02) { // rare: only where a wall would leak
@@ -391,9 +464,9 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                 }
             }
             const double sumScale = ec ? scale / rho[a] : scale;
-            sx[a] = -sumScale * sx[a] + cx + prm.g.x;
-            sz[a] = -sumScale * sz[a] + cz + prm.g.z;
-            maxA2 = std::max(maxA2, sx[a] * sx[a] + sz[a] * sz[a]);
+            accX[a] = -sumScale * double(sx[a]) + cx + prm.g.x; // (in double: sx is accX)
+            accZ[a] = -sumScale * double(sz[a]) + cz + prm.g.z;
+            maxA2 = std::max(maxA2, accX[a] * accX[a] + accZ[a] * accZ[a]);
         }
     }
     contacts += touched;
@@ -403,10 +476,12 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
 // Per-particle inputs of the density pass: the diffusion's weight m/rho (0 for walls: the
 // diffusion acts between fluid particles only), and rho / c^2 (the hydrostatic density
 // gradient is -g rho / c^2); and its count of fluid particles within each kernel.
-struct DensityRateFactors {
-    std::vector<double> diffusionWeight, rhoOverC2;
-    std::vector<double> gradRhoX, gradRhoZ; // renormalised density gradient (delta-SPH only)
-    std::vector<double> fluidWithin;
+// S: the passes' precision (in single, also the pass's copies and sums: ParticleFactorsOf).
+template <class S> struct DensityRateFactorsOf {
+    std::vector<S> diffusionWeight, rhoOverC2;
+    std::vector<S> gradRhoX, gradRhoZ; // renormalised density gradient (delta-SPH only)
+    std::vector<S> fluidWithin;
+    std::vector<S> vx, vz, rho, m, sum; // (single precision only)
     // rho / c^2 only with 'hydrostatic' (the Molteni-Colagrossi form's: a power per particle).
     // (each thread over its particleRange of 'cells')
     void update(const Particles& pa, const TaitEos& eos, bool hydrostatic = true,
@@ -415,13 +490,14 @@ struct DensityRateFactors {
         if (hydrostatic) rhoOverC2.resize(pa.size());
         forEachParticle(cells, int(pa.size()), [&](int a) {
             const std::size_t i = std::size_t(a);
-            diffusionWeight[i] = pa.type[i] == 0 ? pa.m[i] / pa.rho[i] : 0.0;
+            diffusionWeight[i] = S(pa.type[i] == 0 ? pa.m[i] / pa.rho[i] : 0.0);
             if (!hydrostatic) return;
             const double c = eos.soundSpeed(pa.rho[i]);
-            rhoOverC2[i] = pa.rho[i] / (c * c);
+            rhoOverC2[i] = S(pa.rho[i] / (c * c));
         });
     }
 };
+using DensityRateFactors = DensityRateFactorsOf<double>;
 
 // Density rate of fluid particles, with the velocities currently in 'pa':
 //   D_a = sum_b m_b (v_a - v_b) . grad_a W_ab  (+ density diffusion, fluid pairs);
@@ -432,94 +508,105 @@ struct DensityRateFactors {
 // Each diffusion term is a separate instantiation, so the pure scheme's loop carries none
 // of it. Each pair is visited once, as in computeAcceleration: b's share summed in D.
 enum class DiffusionTerm { None, MolteniColagrossi, DeltaSPH };
-template <class K, DiffusionTerm Diffusion>
+template <class K, DiffusionTerm Diffusion, class S = double>
 void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& kernel,
-                        const InteractionParams& prm, DensityRateFactors& f,
+                        const InteractionParams& prm, DensityRateFactorsOf<S>& f,
                         std::vector<double>& D) {
+    using V = LanesOf<S>;
     const int n = int(pa.size());
+    const std::size_t size = pa.size();
     const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
-    const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
-    const double *__restrict m = pa.m.data(), *__restrict rho = pa.rho.data();
-    const double* __restrict diffusionWeight = f.diffusionWeight.data();
-    const double* __restrict rhoOverC2 = f.rhoOverC2.data();
-    const double* __restrict gx = f.gradRhoX.data();
-    const double* __restrict gz = f.gradRhoZ.data();
-    const double* __restrict fluid = cells.fluidWeight();
+    const StateInPrecision<S> state(pa, prm.eos, f);
+    const S* __restrict vxS = state.vx, * __restrict vzS = state.vz;
+    const S* __restrict mS = state.m, * __restrict rhoS = state.rho;
+    const S* __restrict diffusionWeight = f.diffusionWeight.data();
+    const S* __restrict rhoOverC2 = f.rhoOverC2.data();
+    const S* __restrict gx = f.gradRhoX.data();
+    const S* __restrict gz = f.gradRhoZ.data();
+    const S* __restrict fluid = cells.fluidWeightAs<S>();
     const int* __restrict type = pa.type.data();
     const double h = kernel.h;
-    const double halfG = -0.5 * prm.g.z;
-    const double twoCoefficient = 2 * prm.diffusion; // 2 delta h c0
-    const double coefficient = prm.diffusion;
-    const double eps2 = 0.01 * h * h;
-    const double radius2 = kernel.radius() * kernel.radius();
+    const S halfG = S(-0.5 * prm.g.z);
+    const S twoCoefficient = S(2 * prm.diffusion); // 2 delta h c0
+    const S coefficient = S(prm.diffusion);
+    const S eps2 = S(0.01 * h * h);
+    const S radius2 = S(kernel.radius() * kernel.radius());
     constexpr bool diffusion = Diffusion != DiffusionTerm::None;
-    f.fluidWithin.resize(pa.size());
+    f.fluidWithin.resize(size);
     // (the sums of the kernel gradient's shape times the pair's term, scaled at the end;
     // the fluid particles within the kernel, a itself among them)
-    double* __restrict sum = D.data();
-    double* __restrict within = f.fluidWithin.data();
-    forEachParticle(&cells, n, [&](int a) { sum[a] = 0, within[a] = type[a] == 0 ? 1.0 : 0.0; });
-
-    forEachInBands(cells, [&](int a) {
-        const bool aFluid = type[a] == 0;
-        if (!aFluid && !cells.fluidAmong(std::size_t(a))) return;
-        const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a], rhoA = rho[a], mA = m[a];
-        const double weightA = diffusion ? diffusionWeight[a] : 0; // (0 for a wall)
-        const double rhoOverC2A = Diffusion == DiffusionTerm::MolteniColagrossi ? rhoOverC2[a] : 0;
-        const double gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
-        const double gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
-        Lanes sumA{}, withinA{};
-        forEachLaterCandidateBlock(
-            cells.runs(std::size_t(a)), a, n,
-            [=, &sumA, &withinA](int b0, auto weight) [[gnu::always_inline]] {
-                using T = decltype(weight);
-                const T dx = xa - loadLanes<T>(x + b0), dz = za - loadLanes<T>(z + b0);
-                const T r2 = dx * dx + dz * dz;
-                const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
-                const T inKernel = select(r2 < radius2, weight, splat<T>(0));
-                accumulate(withinA, inKernel * loadLanes<T>(fluid + b0));
-                if (aFluid) addTo(within + b0, inKernel);
-                // (v_a - v_b) . r_ab, the same for b: both differences change sign
-                const T vDotR =
-                    (vxa - loadLanes<T>(vx + b0)) * dx + (vza - loadLanes<T>(vz + b0)) * dz;
-                T termA = loadLanes<T>(m + b0) * vDotR, termB = mA * vDotR;
-                if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
-                    // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
-                    // et al. 2019), so a stratified column at rest is left alone:
-                    //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) V_b
-                    // (V_b = m_b/rho_b; the wall's weight 0 leaves walls out without a
-                    // branch); for b the difference changes sign, F does not.
-                    const T rhoHydroBA = halfG * dz * (rhoOverC2A + loadLanes<T>(rhoOverC2 + b0));
-                    const T d = twoCoefficient * (loadLanes<T>(rho + b0) - rhoA - rhoHydroBA) * r2 /
-                                (r2 + eps2);
-                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
-                } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
-                    // Antuono et al. (2010): the difference less its linear part, from both
-                    // particles' renormalised gradients, so only what no linear field explains
-                    // (particle-scale noise) is diffused:
-                    //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
-                    //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab
-                    // (psi_ab = -psi_ba).
-                    const T psi = 2 * (loadLanes<T>(rho + b0) - rhoA) +
-                                  (gxA + loadLanes<T>(gx + b0)) * dx +
-                                  (gzA + loadLanes<T>(gz + b0)) * dz;
-                    const T d = coefficient * psi * r2 / (r2 + eps2);
-                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
-                }
-                accumulate(sumA, termA * F);
-                addTo(sum + b0, termB * F);
-            });
-        if (!aFluid) return;
-        sum[a] += sumLanes(sumA);
-        within[a] += sumLanes(withinA);
+    S* __restrict sum = sumsInPrecision(D, f.sum);
+    S* __restrict within = f.fluidWithin.data();
+    forEachParticle(&cells, n, [&](int a) {
+        sum[a] = 0, within[a] = type[a] == 0 ? 1 : 0;
+        state.fill(a);
     });
+
+    forEachInBands(
+        cells, [&](int a) __attribute__((always_inline)) {
+            const bool aFluid = type[a] == 0;
+            if (!aFluid && !cells.fluidAmong(std::size_t(a))) return;
+            const double xa = x[a], za = z[a];
+            const S vxa = vxS[a], vza = vzS[a], rhoA = rhoS[a], mA = mS[a];
+            const S weightA = diffusion ? diffusionWeight[a] : 0; // (0 for a wall)
+            const S rhoOverC2A = Diffusion == DiffusionTerm::MolteniColagrossi ? rhoOverC2[a] : 0;
+            const S gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
+            const S gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
+            V sumA{}, withinA{};
+            forEachLaterCandidateBlock<V>(
+                cells.runs(std::size_t(a)), a, n,
+                [ =, &sumA, &withinA ](int b0, auto weight) __attribute__((always_inline)) {
+                    using T = decltype(weight);
+                    const T dx = differenceLanes<T>(xa, x + b0),
+                            dz = differenceLanes<T>(za, z + b0);
+                    const T r2 = dx * dx + dz * dz;
+                    const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
+                    const T inKernel = select(r2 < radius2, weight, splat<T>(0));
+                    accumulate(withinA, inKernel * loadLanes<T>(fluid + b0));
+                    if (aFluid) addTo(within + b0, inKernel);
+                    // (v_a - v_b) . r_ab, the same for b: both differences change sign
+                    const T vDotR =
+                        (vxa - loadLanes<T>(vxS + b0)) * dx + (vza - loadLanes<T>(vzS + b0)) * dz;
+                    T termA = loadLanes<T>(mS + b0) * vDotR, termB = mA * vDotR;
+                    if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
+                        // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
+                        // et al. 2019), so a stratified column at rest is left alone:
+                        //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) V_b
+                        // (V_b = m_b/rho_b; the wall's weight 0 leaves walls out without a
+                        // branch); for b the difference changes sign, F does not.
+                        const T rhoHydroBA =
+                            halfG * dz * (rhoOverC2A + loadLanes<T>(rhoOverC2 + b0));
+                        const T d = twoCoefficient * (loadLanes<T>(rhoS + b0) - rhoA - rhoHydroBA) *
+                                    r2 / (r2 + eps2);
+                        termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
+                    } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
+                        // Antuono et al. (2010): the difference less its linear part, from both
+                        // particles' renormalised gradients, so only what no linear field explains
+                        // (particle-scale noise) is diffused:
+                        //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
+                        //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab
+                        // (psi_ab = -psi_ba).
+                        const T psi = 2 * (loadLanes<T>(rhoS + b0) - rhoA) +
+                                      (gxA + loadLanes<T>(gx + b0)) * dx +
+                                      (gzA + loadLanes<T>(gz + b0)) * dz;
+                        const T d = coefficient * psi * r2 / (r2 + eps2);
+                        termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
+                    }
+                    accumulate(sumA, termA * F);
+                    addTo(sum + b0, termB * F);
+                });
+            if (!aFluid) return;
+            sum[a] = S(sum[a] + sumLanes(sumA));
+            within[a] = S(within[a] + sumLanes(withinA));
+        });
 
     // A particle with no fluid particle within its kernel is a drop in the air: the sum,
     // over wall particles alone, says nothing of its volume (a drop hopping down a dry slope
     // drove it below 0.7 rho0), so it keeps the density it left with.
     const double scale = kernel.gradShapeScale();
-    forEachParticle(&cells, n, [&](int a) { // (sum is D)
-        sum[a] = type[a] == 0 && within[a] > 1 ? scale * sum[a] : 0.0;
+    double* rate = D.data(); // (the same array as sum in double precision)
+    forEachParticle(&cells, n, [&](int a) {
+        rate[a] = type[a] == 0 && within[a] > 1 ? scale * double(sum[a]) : 0.0;
     });
 }
 

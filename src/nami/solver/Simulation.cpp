@@ -224,77 +224,98 @@ Simulation::Ledger Simulation::ledger() const {
 void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
     refreshNeighbours();
     updateFluidPressure(pa_, prm_.eos, &stencil_);
+    std::visit(
+        [&](const auto& k) {
+            updateWallPressure(pa_, stencil_, k, prm_, paddleAcceleration_, wallPressure_);
+        },
+        kernel_);
+    if (forces) {
+        if (settings_.scheme.singlePrecision)
+            momentumPass(singleFactors_, releaseAtStepStart);
+        else
+            momentumPass(doubleFactors_, releaseAtStepStart);
+    }
+    if (density) densityRate();
+}
+
+template <class S> void Simulation::momentumPass(PassFactors<S>& f, bool releaseAtStepStart) {
     const std::vector<double>* releaseVx = releaseAtStepStart ? &vx0_ : nullptr;
     const std::vector<double>* releaseVz = releaseAtStepStart ? &vz0_ : nullptr;
     std::visit(
         [&](const auto& k) {
-            updateWallPressure(pa_, stencil_, k, prm_, paddleAcceleration_, wallPressure_);
-            if (forces) {
-                using K = std::decay_t<decltype(k)>;
-                factors_.update(pa_, prm_.eos, prm_.alpha > 0 || prm_.beta > 0, &stencil_);
-                // The delta-SPH diffusion's gradients come from this pass (same positions and
-                // densities as the density pass that follows).
-                const bool gradient = diffusion_ == DiffusionTerm::DeltaSPH;
-                std::vector<double>*gx = nullptr, *gz = nullptr;
-                if (gradient) {
-                    densityFactors_.gradRhoX.resize(pa_.size());
-                    densityFactors_.gradRhoZ.resize(pa_.size());
-                    gx = &densityFactors_.gradRhoX, gz = &densityFactors_.gradRhoZ;
-                }
-                const bool ec = settings_.scheme.momentum == MomentumForm::EnergyConserving;
-                const bool viscous = prm_.alpha > 0 || prm_.beta > 0;
-                auto pass = [&](auto withViscosity, auto withGradient) {
-                    constexpr bool V = decltype(withViscosity)::value;
-                    constexpr bool G = decltype(withGradient)::value;
-                    return ec ? computeAcceleration<K, MomentumForm::EnergyConserving, V, G>(
-                                    pa_, stencil_, k, prm_, factors_, ax_, az_, wallContacts_,
-                                    releaseVx, releaseVz, gx, gz)
-                              : computeAcceleration<K, MomentumForm::Monaghan, V, G>(
-                                    pa_, stencil_, k, prm_, factors_, ax_, az_, wallContacts_,
-                                    releaseVx, releaseVz, gx, gz);
-                };
-                maxAcc_ = viscous ? (gradient ? pass(std::true_type{}, std::true_type{})
-                                              : pass(std::true_type{}, std::false_type{}))
-                                  : (gradient ? pass(std::false_type{}, std::true_type{})
-                                              : pass(std::false_type{}, std::false_type{}));
+            using K = std::decay_t<decltype(k)>;
+            f.momentum.update(pa_, prm_.eos, prm_.alpha > 0 || prm_.beta > 0, &stencil_);
+            // The delta-SPH diffusion's gradients come from this pass (same positions and
+            // densities as the density pass that follows).
+            const bool gradient = diffusion_ == DiffusionTerm::DeltaSPH;
+            std::vector<S>*gx = nullptr, *gz = nullptr;
+            if (gradient) {
+                f.density.gradRhoX.resize(pa_.size());
+                f.density.gradRhoZ.resize(pa_.size());
+                gx = &f.density.gradRhoX, gz = &f.density.gradRhoZ;
             }
+            const bool ec = settings_.scheme.momentum == MomentumForm::EnergyConserving;
+            const bool viscous = prm_.alpha > 0 || prm_.beta > 0;
+            auto pass = [&](auto withViscosity, auto withGradient) {
+                constexpr bool V = decltype(withViscosity)::value;
+                constexpr bool G = decltype(withGradient)::value;
+                return ec ? computeAcceleration<K, MomentumForm::EnergyConserving, V, G>(
+                                pa_, stencil_, k, prm_, f.momentum, ax_, az_, wallContacts_,
+                                releaseVx, releaseVz, gx, gz)
+                          : computeAcceleration<K, MomentumForm::Monaghan, V, G>(
+                                pa_, stencil_, k, prm_, f.momentum, ax_, az_, wallContacts_,
+                                releaseVx, releaseVz, gx, gz);
+            };
+            maxAcc_ = viscous ? (gradient ? pass(std::true_type{}, std::true_type{})
+                                          : pass(std::true_type{}, std::false_type{}))
+                              : (gradient ? pass(std::false_type{}, std::true_type{})
+                                          : pass(std::false_type{}, std::false_type{}));
         },
         kernel_);
-    if (density) densityRate();
 }
 
 void Simulation::densityRate() {
+    if (settings_.scheme.singlePrecision)
+        densityPass(singleFactors_);
+    else
+        densityPass(doubleFactors_);
+}
+
+template <class S> void Simulation::densityPass(PassFactors<S>& f) {
     const bool diffusion = diffusion_ != DiffusionTerm::None;
     // The two passes' per-particle factors are never needed at once: this pass borrows
-    // the momentum pass's storage (16 bytes per particle less), each refills it first.
-    densityFactors_.diffusionWeight.swap(factors_.volume);
-    densityFactors_.rhoOverC2.swap(factors_.pOverRho2);
-    densityFactors_.fluidWithin.swap(factors_.nearestWall);
+    // the momentum pass's storage (16 bytes per particle less in double precision; in
+    // single also the copies and sums), each refills it first.
+    auto borrow = [&] {
+        f.density.diffusionWeight.swap(f.momentum.volume);
+        f.density.rhoOverC2.swap(f.momentum.pOverRho2);
+        f.density.fluidWithin.swap(f.momentum.nearestWall);
+        f.density.vx.swap(f.momentum.vx), f.density.vz.swap(f.momentum.vz);
+        f.density.rho.swap(f.momentum.rho), f.density.m.swap(f.momentum.m);
+        f.density.sum.swap(f.momentum.sumX);
+    };
+    borrow();
     if (diffusion)
-        densityFactors_.update(pa_, prm_.eos, diffusion_ == DiffusionTerm::MolteniColagrossi,
-                               &stencil_);
+        f.density.update(pa_, prm_.eos, diffusion_ == DiffusionTerm::MolteniColagrossi, &stencil_);
     std::visit(
         [&](const auto& k) {
             using K = std::decay_t<decltype(k)>;
             switch (diffusion_) {
             case DiffusionTerm::None:
-                computeDensityRate<K, DiffusionTerm::None>(pa_, stencil_, k, prm_, densityFactors_,
-                                                           D_);
+                computeDensityRate<K, DiffusionTerm::None>(pa_, stencil_, k, prm_, f.density, D_);
                 break;
             case DiffusionTerm::DeltaSPH: // gradients from the momentum pass before it
-                computeDensityRate<K, DiffusionTerm::DeltaSPH>(pa_, stencil_, k, prm_,
-                                                               densityFactors_, D_);
+                computeDensityRate<K, DiffusionTerm::DeltaSPH>(pa_, stencil_, k, prm_, f.density,
+                                                               D_);
                 break;
             case DiffusionTerm::MolteniColagrossi:
                 computeDensityRate<K, DiffusionTerm::MolteniColagrossi>(pa_, stencil_, k, prm_,
-                                                                        densityFactors_, D_);
+                                                                        f.density, D_);
                 break;
             }
         },
         kernel_);
-    densityFactors_.diffusionWeight.swap(factors_.volume);
-    densityFactors_.rhoOverC2.swap(factors_.pOverRho2);
-    densityFactors_.fluidWithin.swap(factors_.nearestWall);
+    borrow(); // (swapped back)
 }
 
 void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Particles* reference,

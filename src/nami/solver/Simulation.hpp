@@ -145,8 +145,16 @@ private:
     PermuteScratch permuteScratch_;
     std::vector<double> ax_, az_, D_;
     std::vector<double> wallPressure_; // updateWallPressure's scratch
-    DensityRateFactors densityFactors_;
-    ParticleFactors factors_;
+    // The pair passes' per-particle inputs, copies and sums, in their precision
+    // (settings' sphSchemes precision: single or double; the other stays empty).
+    template <class S> struct PassFactors {
+        ParticleFactorsOf<S> momentum;
+        DensityRateFactorsOf<S> density;
+    };
+    PassFactors<double> doubleFactors_;
+    PassFactors<float> singleFactors_;
+    template <class S> void momentumPass(PassFactors<S>& f, bool releaseAtStepStart);
+    template <class S> void densityPass(PassFactors<S>& f);
     void densityRate();
     double paddleAcceleration_ = 0; // of the paddle's particles (the other walls are fixed)
     std::vector<double> x0_, z0_, vx0_, vz0_, rho0_; // start-of-step copies (two-stage schemes)
