@@ -141,6 +141,9 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
     const std::unique_ptr<std::atomic<bool>[]> done(new std::atomic<bool>[std::size_t(count)]);
     for (int k = 0; k < count; ++k)
         done[std::size_t(k)].store(false, std::memory_order_relaxed);
+    // (run out of line, the pass's body inlined into its loop: inlined at run's three call
+    // sites the body would be copied three times; called per particle, its set-up, the
+    // pass's pointers and constants, was redone for every particle)
     auto run = [&](int k) __attribute__((noinline)) {
         for (int i = bands[std::size_t(k)]; i < bands[std::size_t(k) + 1]; ++i)
             visit(i);
