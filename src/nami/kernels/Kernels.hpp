@@ -24,7 +24,6 @@ namespace nami {
 template <class K> struct KernelEvaluation {
     double W(double r) const { return self().value(r); }
     Lanes W(Lanes r) const { return self().value(r); }
-    FloatLanes W(FloatLanes r) const { return self().value(r); }
     double gradFactor(double r) const { return self().gradShapeScale() * self().gradShape(r); }
     // gradFactor = gradShapeScale() * gradShape(r): the pair loops sum the shape and scale
     // the sums once per particle (a multiplication less per pair).
