@@ -1,18 +1,21 @@
 #include "nami/boundaries/DampingZone.hpp"
 
+#include "nami/core/ThreadTeam.hpp"
+
+#include <algorithm>
+
 namespace nami {
 
 void DampingZone::apply(Particles& pa, double dt) const {
     const int n = int(pa.size());
     const double inv = 1 / (xEnd - xStart);
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-        if (pa.type[i] != 0 || pa.x[i] < xStart) continue;
+    threadLoop(n, [&](long i) {
+        if (pa.type[i] != 0 || pa.x[i] < xStart) return;
         const double s = std::min(1.0, (pa.x[i] - xStart) * inv);
         const double factor = 1 / (1 + dt * strength * s * s);
         pa.vx[i] *= factor;
         pa.vz[i] *= factor;
-    }
+    });
 }
 
 DampingZone readDampingZone(const Dictionary& d) {

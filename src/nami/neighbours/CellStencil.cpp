@@ -1,5 +1,6 @@
 #include "nami/neighbours/CellStencil.hpp"
 
+#include "nami/core/ThreadTeam.hpp"
 #include "nami/neighbours/CellList.hpp"
 
 #include <algorithm>
@@ -18,12 +19,12 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
                         const std::vector<double>& z, const std::vector<int>& type) {
     const long n = long(x.size());
     cellRuns_.resize(std::size_t(cells.nx()) * std::size_t(cells.nz()));
-#pragma omp parallel for schedule(static)
-    for (int ix = 0; ix < cells.nx(); ++ix)
+    threadLoop(cells.nx(), [&](long ix) {
         for (int iz = 0; iz < cells.nz(); ++iz) {
-            Runs& r = cellRuns_[std::size_t(cells.cellIndex(ix, iz))];
-            r.count = cells.stencilRuns(ix, iz, reach, r.first, r.last);
+            Runs& r = cellRuns_[std::size_t(cells.cellIndex(int(ix), iz))];
+            r.count = cells.stencilRuns(int(ix), iz, reach, r.first, r.last);
         }
+    });
     // Fluid particles before each place in memory, to tell the cells with fluid in reach.
     std::vector<int>& fluidBefore = countBefore_;
     fluidBefore.resize(std::size_t(n) + 1);
@@ -31,27 +32,29 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
     for (long i = 0; i < n; ++i)
         fluidBefore[std::size_t(i) + 1] = fluidBefore[std::size_t(i)] + (type[std::size_t(i)] == 0);
     cellHasFluid_.resize(cellRuns_.size());
-#pragma omp parallel for schedule(static)
-    for (long c = 0; c < long(cellRuns_.size()); ++c) {
+    threadLoop(long(cellRuns_.size()), [&](long c) {
         const Runs& r = cellRuns_[std::size_t(c)];
         int fluid = 0;
         for (int k = 0; k < r.count; ++k)
             fluid += fluidBefore[std::size_t(r.last[k])] - fluidBefore[std::size_t(r.first[k])];
         cellHasFluid_[std::size_t(c)] = fluid > 0;
-    }
+    });
     cellOf_.resize(std::size_t(n)), fluid_.resize(std::size_t(n)),
         fluidSingle_.resize(std::size_t(n));
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
+    threadLoop(n, [&](long i) {
         const std::size_t k = std::size_t(i);
         cellOf_[k] = cells.cellOf(x[k], z[k]);
         fluid_[k] = type[k] == 0 ? 1.0 : 0.0;
         fluidSingle_[k] = float(fluid_[k]);
-    }
-    long disordered = 0;
-#pragma omp parallel for schedule(static) reduction(+ : disordered)
-    for (long i = 1; i < n; ++i)
-        disordered += cellOf_[std::size_t(i - 1)] > cellOf_[std::size_t(i)];
+    });
+    const bool disordered = reduceOverThreads<bool>(
+        [&](int t, int threads) {
+            const auto [begin, end] = equalChunk(n, t, threads);
+            for (long i = std::max(begin, 1L); i < end; ++i)
+                if (cellOf_[std::size_t(i - 1)] > cellOf_[std::size_t(i)]) return true;
+            return false;
+        },
+        [](bool a, bool b) { return a || b; });
     if (disordered)
         throw std::logic_error("CellStencil::build: the particles are not in cell order");
     buildBands(cells);
@@ -106,8 +109,7 @@ void CellStencil::buildBands(const CellList& cells) {
     }
     const int count = int(bands_.size()) - 1;
     std::vector<double> bandWork(std::size_t(count), 0.0);
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < count; ++k)
+    threadLoop(count, [&](long k) {
         for (int i = bands_[std::size_t(k)]; i < bands_[std::size_t(k) + 1]; ++i) {
             if (!active(i)) continue;
             // its blocks of later candidates (forEachLaterCandidateBlock), and one for the
@@ -119,6 +121,7 @@ void CellStencil::buildBands(const CellList& cells) {
                     blocks += (r.last[l] - std::max(r.first[l], i + 1) + laneCount - 1) / laneCount;
             bandWork[std::size_t(k)] += blocks;
         }
+    });
     bandWorkBefore_.assign(std::size_t(count) + 1, 0.0);
     for (int k = 0; k < count; ++k)
         bandWorkBefore_[std::size_t(k) + 1] =

@@ -18,31 +18,19 @@
 // band's first two, and each particle's sum takes its terms in one fixed order whatever the
 // thread count.
 #include "nami/core/Lanes.hpp"
+#include "nami/core/ThreadTeam.hpp"
 #include "nami/neighbours/BandBalance.hpp"
 
 #include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <memory>
-#include <omp.h>
-#include <thread>
 #include <type_traits>
 #include <vector>
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
 
 namespace nami {
 
 class CellList;
-
-// One turn of a spin-wait (tells the core it spins: the other hardware thread or, under a
-// hypervisor, the other guest gets the cycles).
-inline void spinPause() {
-#if defined(__x86_64__) || defined(__i386__)
-    _mm_pause();
-#endif
-}
 
 class CellStencil {
 public:
@@ -149,22 +137,17 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
             visit(i);
         done[std::size_t(k)].store(true, std::memory_order_release);
     };
-    auto waitFor = [&](int k) { // spin a while, then yield: with more threads than cores
-        if (k >= count) return; // the thread to wait for may need this core to finish
-        for (int spins = 0; !done[std::size_t(k)].load(std::memory_order_acquire); ++spins)
-            if (spins < 1000)
-                spinPause();
-            else
-                std::this_thread::yield();
+    auto waitFor = [&](int k) {
+        if (k < count)
+            spinUntil([&] { return done[std::size_t(k)].load(std::memory_order_acquire); });
     };
     auto runOdd = [&](int k) { waitFor(k - 1), waitFor(k + 1), run(k); };
     BandBalance& balance = cells.balance();
     const std::vector<double>& workBefore = cells.bandWorkBefore();
-#pragma omp parallel
-    {
-        const int threads = omp_get_num_threads(), t = omp_get_thread_num();
-#pragma omp single
-        balance.prepare(threads);
+    ThreadTeam& team = ThreadTeam::shared();
+    team.run([&](int t, int threads) {
+        if (t == 0) balance.prepare(threads);
+        team.barrier();
         const auto started = std::chrono::steady_clock::now();
         const auto [first, end] = cells.stretch(t, threads);
         const int lastEven = end > first && (end - 1) % 2 == 0 ? end - 1 : -1;
@@ -179,10 +162,9 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
         const std::chrono::duration<double> took = std::chrono::steady_clock::now() - started;
         balance.record(t, workBefore[std::size_t(end)] - workBefore[std::size_t(first)],
                        took.count());
-#pragma omp barrier
-#pragma omp single nowait
-        balance.update(threads);
-    }
+        team.barrier();
+        if (t == 0) balance.update(threads);
+    });
 }
 
 // The particles [begin, end) of [0, n) thread t of 'threads' takes in a per-particle loop:
@@ -204,13 +186,25 @@ inline ParticleRange particleRange(const CellStencil* cells, int n, int t, int t
 }
 // body(i) for every i in [0, n), each thread over its particleRange.
 template <class Body> void forEachParticle(const CellStencil* cells, int n, Body&& body) {
-#pragma omp parallel
-    {
-        const auto [begin, end] =
-            particleRange(cells, n, omp_get_thread_num(), omp_get_num_threads());
+    ThreadTeam::shared().run([&](int t, int threads) {
+        const auto [begin, end] = particleRange(cells, n, t, threads);
         for (int i = begin; i < end; ++i)
             body(i);
-    }
+    });
+}
+// The values f(i), i in [0, n), combined: each thread combines those of its particleRange
+// from 'identity' on, then the threads' results are combined in thread order.
+template <class T, class F, class Combine>
+T reduceOverParticles(const CellStencil* cells, int n, T identity, F&& f, Combine&& combine) {
+    return reduceOverThreads<T>(
+        [&](int t, int threads) {
+            const auto [begin, end] = particleRange(cells, n, t, threads);
+            T value = identity;
+            for (int i = begin; i < end; ++i)
+                value = combine(value, f(i));
+            return value;
+        },
+        combine);
 }
 
 // The weights of a block whose lanes from k on (lanesBefore: before k) are taken: 1 in

@@ -1,6 +1,8 @@
 #pragma once
 // Particles: structure-of-arrays storage of one particle set (fluid and wall particles).
 // Positions and velocities in double; x along the flume, z up (VTK point (x, 0, z)).
+#include "nami/core/ThreadTeam.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -61,9 +63,8 @@ template <class T, class Index>
 void reorder(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>& scratch) {
     scratch.resize(order.size());
     const long n = long(order.size());
-#pragma omp parallel for schedule(static) if (n > 8192)
-    for (long k = 0; k < n; ++k)
-        scratch[std::size_t(k)] = v[std::size_t(order[std::size_t(k)])];
+    threadLoop(
+        n, [&](long k) { scratch[std::size_t(k)] = v[std::size_t(order[std::size_t(k)])]; }, 8192);
     v.swap(scratch);
 }
 

@@ -9,6 +9,7 @@
 // adds exactly 0 (W and its gradient vanish there), and so does the particle itself (its
 // r_ab = 0, v_ab = 0, rho_b - rho_a = 0); terms between fluid particles only carry the
 // stencil's fluid weight (1 or 0) instead of a branch.
+#include "nami/core/ThreadTeam.hpp"
 #include "nami/core/Vec2.hpp"
 #include "nami/kernels/Kernels.hpp"
 #include "nami/neighbours/CellStencil.hpp"
@@ -59,12 +60,11 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
     const double* __restrict p = pa.p.data(), * __restrict rho = pa.rho.data();
     const int* __restrict type = pa.type.data();
     const double* __restrict fluid = cells.fluidWeight();
-#pragma omp parallel for schedule(guided, 16)
-    for (int w = 0; w < n; ++w) {
-        if (type[w] == 0) continue;
+    auto extrapolate = [&](int w) {
+        if (type[w] == 0) return;
         if (!cells.fluidAmong(std::size_t(w))) { // dry: as with no fluid within the kernel
             newP[w] = 0;
-            continue;
+            return;
         }
         const double xw = x[w], zw = z[w];
         Lanes sumW{}, sumP{}, sumRx{}, sumRz{};
@@ -87,10 +87,19 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
             pw = std::max(0.0, (sumLanes(sumP) + gx * sumLanes(sumRx) + gz * sumLanes(sumRz)) / sW);
         }
         newP[w] = pw;
-    }
-#pragma omp parallel for schedule(static)
-    for (int w = 0; w < n; ++w)
-        if (type[w] != 0) pa.p[w] = newP[w], pa.rho[w] = prm.eos.density(newP[w]);
+    };
+    // Each thread over its particleRange: the walls beside the water its passes visit, in
+    // its core's caches (dam break dx 0.02, 2 threads: 0.44 s in all with the walls handed
+    // out in chunks of 64, 0.28 s so; one thread 0.47 s).
+    ThreadTeam& team = ThreadTeam::shared();
+    team.run([&](int t, int threads) {
+        const auto [begin, end] = particleRange(&cells, n, t, threads);
+        for (int w = begin; w < end; ++w)
+            extrapolate(w);
+        team.barrier();
+        for (int w = begin; w < end; ++w)
+            if (type[w] != 0) pa.p[w] = newP[w], pa.rho[w] = prm.eos.density(newP[w]);
+    });
 }
 
 // Per-particle inputs of the pair loops, computed once per pass (O(N), not O(pairs)):
@@ -364,59 +373,70 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
 
     S* gx = Gradient ? gradRhoX->data() : nullptr;
     S* gz = Gradient ? gradRhoZ->data() : nullptr;
-    double maxA2 = 0;
-    long touched = 0;
-#pragma omp parallel reduction(max : maxA2) reduction(+ : touched)
-    {
-        const auto [begin, end] =
-            particleRange(&cells, n, omp_get_thread_num(), omp_get_num_threads());
-        for (int a = begin; a < end; ++a) {
-            if (type[a] != 0) {
-                accX[a] = accZ[a] = 0;
-                if constexpr (Gradient)
-                    gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
-                continue;
-            }
-            if constexpr (Gradient) {
-                DensityGradientSums grad;
-                grad.bxx = scale * gb[0][a], grad.bxz = scale * gb[1][a],
-                grad.bzz = scale * gb[2][a];
-                grad.sx = scale * gb[3][a], grad.sz = scale * gb[4][a];
-                double gxa, gza;
-                grad.solve(gxa, gza);
-                gx[a] = S(gxa), gz[a] = S(gza);
-            }
-            double cx = 0, cz = 0;
-            if (nearest[a] < r02) { // rare: only where a wall would leak
-                const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a];
-                const CellStencil::Runs& runs = cells.runs(std::size_t(a));
-                double wallVx = 0, wallVz = 0; // summed velocities of the wall particles in contact
-                int inContact = 0;
-                for (int r = 0; r < runs.count; ++r)
-                    for (int b = runs.first[r]; b < runs.last[r]; ++b) {
-                        const double dx = xa - x[b], dz = za - z[b];
-                        const double r2 = dx * dx + dz * dz;
-                        if (!(r2 < r02 && type[b] != 0)) continue;
-                        const double vDotR = (vxa - vx[b]) * dx + (vza - vz[b]) * dz;
-                        const double s = wallContactFactor(r2, r0, strength) -
-                                         wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
-                        cx += s * dx;
-                        cz += s * dz;
-                        wallVx += uRelease[b], wallVz += wRelease[b], ++inContact;
-                    }
-                if (cx != 0 || cz != 0) { // rare: a few particles a step
-                    ++touched;
-                    projectOnWallNormal(a, x, z, type, cells, kernel,
-                                        uRelease[a] - wallVx / inContact,
-                                        wRelease[a] - wallVz / inContact, cx, cz);
+    struct Found { // per thread
+        double maxA2 = 0;
+        long touched = 0;
+    };
+    const Found found = reduceOverThreads<Found>(
+        [&](int t, int threads) {
+            Found f;
+            double& maxA2 = f.maxA2;
+            long& touched = f.touched;
+            const auto [begin, end] = particleRange(&cells, n, t, threads);
+            for (int a = begin; a < end; ++a) {
+                if (type[a] != 0) {
+                    accX[a] = accZ[a] = 0;
+                    if constexpr (Gradient)
+                        gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
+                    continue;
                 }
+                if constexpr (Gradient) {
+                    DensityGradientSums grad;
+                    grad.bxx = scale * gb[0][a], grad.bxz = scale * gb[1][a],
+                    grad.bzz = scale * gb[2][a];
+                    grad.sx = scale * gb[3][a], grad.sz = scale * gb[4][a];
+                    double gxa, gza;
+                    grad.solve(gxa, gza);
+                    gx[a] = S(gxa), gz[a] = S(gza);
+                }
+                double cx = 0, cz = 0;
+                if (nearest[a] < r02) { // rare: only where a wall would leak
+                    const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a];
+                    const CellStencil::Runs& runs = cells.runs(std::size_t(a));
+                    double wallVx = 0,
+                           wallVz = 0; // summed velocities of the wall particles in contact
+                    int inContact = 0;
+                    for (int r = 0; r < runs.count; ++r)
+                        for (int b = runs.first[r]; b < runs.last[r]; ++b) {
+                            const double dx = xa - x[b], dz = za - z[b];
+                            const double r2 = dx * dx + dz * dz;
+                            if (!(r2 < r02 && type[b] != 0)) continue;
+                            const double vDotR = (vxa - vx[b]) * dx + (vza - vz[b]) * dz;
+                            const double s = wallContactFactor(r2, r0, strength) -
+                                             wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
+                            cx += s * dx;
+                            cz += s * dz;
+                            wallVx += uRelease[b], wallVz += wRelease[b], ++inContact;
+                        }
+                    if (cx != 0 || cz != 0) { // rare: a few particles a step
+                        ++touched;
+                        projectOnWallNormal(a, x, z, type, cells, kernel,
+                                            uRelease[a] - wallVx / inContact,
+                                            wRelease[a] - wallVz / inContact, cx, cz);
+                    }
+                }
+                const double sumScale = ec ? scale / rho[a] : scale;
+                accX[a] = -sumScale * double(sx[a]) + cx + prm.g.x; // (in double: sx is accX)
+                accZ[a] = -sumScale * double(sz[a]) + cz + prm.g.z;
+                maxA2 = std::max(maxA2, accX[a] * accX[a] + accZ[a] * accZ[a]);
             }
-            const double sumScale = ec ? scale / rho[a] : scale;
-            accX[a] = -sumScale * double(sx[a]) + cx + prm.g.x; // (in double: sx is accX)
-            accZ[a] = -sumScale * double(sz[a]) + cz + prm.g.z;
-            maxA2 = std::max(maxA2, accX[a] * accX[a] + accZ[a] * accZ[a]);
-        }
-    }
+            return f;
+        },
+        [](Found a, Found b) {
+            return Found{std::max(a.maxA2, b.maxA2), a.touched + b.touched};
+        });
+    const double maxA2 = found.maxA2;
+    const long touched = found.touched;
     contacts += touched;
     return std::sqrt(maxA2);
 }

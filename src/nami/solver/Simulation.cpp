@@ -2,11 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <functional>
 #include <sstream>
 #include <type_traits>
+#include <unordered_map>
 
 namespace nami {
+
+namespace {
+// (the reductions' combination of a maximum)
+constexpr auto largest = [](double a, double b) { return std::max(a, b); };
+} // namespace
 
 Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     : settings_(settings), kernel_(makeKernel(settings.scheme.kernel, settings.scheme.h)),
@@ -45,13 +51,13 @@ void Simulation::refreshNeighbours() {
         stencil_.build(xBuild_, zBuild_, pa_.type, kernelRadius(kernel_) + skin_);
     listReleased_ = false;
     if (listValid_) {
-        const int n = int(pa_.size());
-        double maxMove2 = 0;
-#pragma omp parallel for reduction(max : maxMove2)
-        for (int i = 0; i < n; ++i) {
-            const double dx = pa_.x[i] - xBuild_[i], dz = pa_.z[i] - zBuild_[i];
-            maxMove2 = std::max(maxMove2, dx * dx + dz * dz);
-        }
+        const double maxMove2 = reduceOverParticles(
+            &stencil_, int(pa_.size()), 0.0,
+            [&](int i) {
+                const double dx = pa_.x[i] - xBuild_[i], dz = pa_.z[i] - zBuild_[i];
+                return dx * dx + dz * dz;
+            },
+            largest);
         if (4 * maxMove2 < skin_ * skin_) return;
     }
     xBuild_ = pa_.x; // (into the old build positions' storage: no second copy in memory)
@@ -74,10 +80,10 @@ void Simulation::buildNeighbours() {
         const auto& cs = cells.cellStart();
         const int nCells = int(cs.size()) - 1;
         const std::int64_t* id = pa_.id.data();
-#pragma omp parallel for schedule(dynamic, 256)
-        for (int c = 0; c < nCells; ++c)
-            std::sort(order.begin() + cs[c], order.begin() + cs[c + 1],
+        threadLoop(nCells, [&](long c) {
+            std::sort(order.begin() + cs[std::size_t(c)], order.begin() + cs[std::size_t(c) + 1],
                       [id](int a, int b) { return id[a] < id[b]; });
+        });
     }
     pa_.permute(order, permuteScratch_);
     auto apply = [&](std::vector<double>& v) {
@@ -166,14 +172,14 @@ std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) c
     const double rho0 = settings_.eos.rho0;
     std::vector<char> marks(pa_.size(), notRemoved);
     // First whether there is any, in parallel: this runs every step.
-    const long n = long(pa_.size());
-    long suspects = 0;
-#pragma omp parallel for schedule(static) reduction(+ : suspects)
-    for (long i = 0; i < n; ++i) {
-        const double ratio = pa_.rho[std::size_t(i)] / rho0;
-        suspects +=
-            pa_.isFluid(std::size_t(i)) && std::isfinite(ratio) && !(ratio > 0.7 && ratio < 1.3);
-    }
+    const long suspects = reduceOverParticles(
+        &stencil_, int(pa_.size()), 0L,
+        [&](int i) {
+            const double ratio = pa_.rho[std::size_t(i)] / rho0;
+            return long(pa_.isFluid(std::size_t(i)) && std::isfinite(ratio) &&
+                        !(ratio > 0.7 && ratio < 1.3));
+        },
+        std::plus<long>());
     if (suspects == 0) return marks;
     for (std::size_t i = 0; i < pa_.size(); ++i) {
         const double ratio = pa_.rho[i] / rho0;
@@ -210,11 +216,10 @@ Simulation::Ledger Simulation::ledger() const {
     l.initial = initialFluid_;
     // Counted afresh (the ledger's check must not trust a counter kept alongside), in
     // parallel: this runs every step.
-    const long n = long(pa_.size());
-    long fluid = 0;
-#pragma omp parallel for schedule(static) reduction(+ : fluid)
-    for (long i = 0; i < n; ++i)
-        fluid += pa_.type[std::size_t(i)] == int(ParticleType::Fluid);
+    const long fluid = reduceOverParticles(
+        &stencil_, int(pa_.size()), 0L,
+        [&](int i) { return long(pa_.type[std::size_t(i)] == int(ParticleType::Fluid)); },
+        std::plus<long>());
     l.inDomain = std::size_t(fluid);
     l.overtopped = overtopped_;
     l.removedOther = removedStray_; // stray splash; a particle leaving the domain stops the run
@@ -450,20 +455,18 @@ void Simulation::predictorCorrector(double dt) {
     const double h = 0.5 * dt;
     interact(true, true);
     saveStartOfStep();
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-        if (pa_.type[i] != 0) continue;
+    forEachParticle(&stencil_, n, [&](int i) {
+        if (pa_.type[i] != 0) return;
         pa_.x[i] += h * pa_.vx[i];
         pa_.z[i] += h * pa_.vz[i];
         pa_.vx[i] += h * ax_[i];
         pa_.vz[i] += h * az_[i];
         pa_.rho[i] += h * D_[i];
-    }
+    });
     movePaddle(time_ + h);
     interact(true, true, true); // the wall contact released on v^n, as the first stage
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-        if (pa_.type[i] != 0) continue;
+    forEachParticle(&stencil_, n, [&](int i) {
+        if (pa_.type[i] != 0) return;
         const double vxHalf = vx0_[i] + h * ax_[i], vzHalf = vz0_[i] + h * az_[i];
         const double rhoHalf = rho0_[i] + h * D_[i];
         const double xHalf = x0_[i] + h * vxHalf, zHalf = z0_[i] + h * vzHalf;
@@ -472,7 +475,7 @@ void Simulation::predictorCorrector(double dt) {
         pa_.rho[i] = 2 * rhoHalf - rho0_[i];
         pa_.x[i] = 2 * xHalf - x0_[i];
         pa_.z[i] = 2 * zHalf - z0_[i];
-    }
+    });
 }
 
 // DualSPHysics-style Verlet: X^{n+1} = X^{n-1} + 2 dt rate^n for v and rho,
@@ -484,9 +487,8 @@ void Simulation::verlet(double dt) {
     const bool euler = verletCount_ % 40 == 0 || vx0_.size() != pa_.size();
     ++verletCount_;
     if (vx0_.size() != pa_.size()) saveStartOfStep();
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-        if (pa_.type[i] != 0) continue;
+    forEachParticle(&stencil_, n, [&](int i) {
+        if (pa_.type[i] != 0) return;
         const double vx = pa_.vx[i], vz = pa_.vz[i], rho = pa_.rho[i];
         pa_.x[i] += dt * vx + 0.5 * dt * dt * ax_[i];
         pa_.z[i] += dt * vz + 0.5 * dt * dt * az_[i];
@@ -500,24 +502,23 @@ void Simulation::verlet(double dt) {
             pa_.rho[i] = rho0_[i] + 2 * dt * D_[i];
         }
         vx0_[i] = vx, vz0_[i] = vz, rho0_[i] = rho;
-    }
+    });
 }
 
 double Simulation::maxSpeed() const {
-    double v2 = 0;
-    const int n = int(pa_.size());
-#pragma omp parallel for reduction(max : v2)
-    for (int i = 0; i < n; ++i)
-        if (pa_.type[i] == 0) v2 = std::max(v2, pa_.vx[i] * pa_.vx[i] + pa_.vz[i] * pa_.vz[i]);
+    const double v2 = reduceOverParticles(
+        &stencil_, int(pa_.size()), 0.0,
+        [&](int i) {
+            return pa_.type[i] == 0 ? pa_.vx[i] * pa_.vx[i] + pa_.vz[i] * pa_.vz[i] : 0.0;
+        },
+        largest);
     return std::sqrt(v2);
 }
 
 double Simulation::stableTimeStep() const {
-    const int n = int(pa_.size());
-    double rhoMax = settings_.eos.rho0;
-#pragma omp parallel for reduction(max : rhoMax)
-    for (int i = 0; i < n; ++i)
-        if (pa_.type[i] == 0) rhoMax = std::max(rhoMax, pa_.rho[i]);
+    const double rhoMax = reduceOverParticles(
+        &stencil_, int(pa_.size()), settings_.eos.rho0,
+        [&](int i) { return pa_.type[i] == 0 ? pa_.rho[i] : 0.0; }, largest);
     const double h = settings_.scheme.h;
     const double cMax = settings_.eos.soundSpeed(rhoMax);
     const double dtAcoustic = settings_.courant * h / (cMax + maxSpeed());
@@ -526,18 +527,20 @@ double Simulation::stableTimeStep() const {
 }
 
 EnergyBudget Simulation::energy() const {
-    const int n = int(pa_.size());
-    double ek = 0, ep = 0, ei = 0;
     const Vec2 g = settings_.g;
-#pragma omp parallel for reduction(+ : ek, ep, ei)
-    for (int i = 0; i < n; ++i) {
-        if (pa_.type[i] != 0) continue;
-        const double m = pa_.m[i];
-        ek += 0.5 * m * (pa_.vx[i] * pa_.vx[i] + pa_.vz[i] * pa_.vz[i]);
-        ep -= m * (g.x * pa_.x[i] + g.z * pa_.z[i]);
-        ei += m * settings_.eos.internalEnergy(pa_.rho[i]);
-    }
-    return {ek, ep, ei};
+    return reduceOverParticles(
+        &stencil_, int(pa_.size()), EnergyBudget{0, 0, 0},
+        [&](int i) {
+            if (pa_.type[i] != 0) return EnergyBudget{0, 0, 0};
+            const double m = pa_.m[i];
+            return EnergyBudget{0.5 * m * (pa_.vx[i] * pa_.vx[i] + pa_.vz[i] * pa_.vz[i]),
+                                -m * (g.x * pa_.x[i] + g.z * pa_.z[i]),
+                                m * settings_.eos.internalEnergy(pa_.rho[i])};
+        },
+        [](EnergyBudget a, EnergyBudget b) {
+            return EnergyBudget{a.kinetic + b.kinetic, a.potential + b.potential,
+                                a.internal + b.internal};
+        });
 }
 
 std::string Simulation::checkState() const {
@@ -556,11 +559,12 @@ std::string Simulation::checkState() const {
     };
     // The first unsound fluid particle in memory (the same one whatever the thread count).
     const long n = long(pa_.size());
-    long firstBad = n;
-#pragma omp parallel for schedule(static) reduction(min : firstBad)
-    for (long i = 0; i < n; ++i)
-        if (pa_.type[std::size_t(i)] == 0 && !health(std::size_t(i)).sound())
-            firstBad = std::min(firstBad, i);
+    const long firstBad = reduceOverParticles(
+        &stencil_, int(n), n,
+        [&](int i) {
+            return pa_.type[std::size_t(i)] == 0 && !health(std::size_t(i)).sound() ? long(i) : n;
+        },
+        [](long a, long b) { return std::min(a, b); });
     if (firstBad < n) {
         const std::size_t i = std::size_t(firstBad);
         const auto [finite, inside, ratio] = health(i);

@@ -1,0 +1,137 @@
+#include "nami/core/ThreadTeam.hpp"
+
+#include <algorithm>
+#include <omp.h>
+
+namespace nami {
+
+namespace {
+// The threads of the run this thread works in (0: none): a body's barrier() and a run
+// from inside a body read it.
+thread_local int runThreads = 0;
+struct RunningIn { // runThreads set for a scope, then restored
+    int saved;
+    explicit RunningIn(int threads) : saved(runThreads) { runThreads = threads; }
+    ~RunningIn() { runThreads = saved; }
+};
+} // namespace
+
+ThreadTeam& ThreadTeam::shared() {
+    static ThreadTeam team;
+    return team;
+}
+
+int ThreadTeam::maxThreads() {
+    return std::max(1, omp_get_max_threads());
+}
+
+ThreadTeam::~ThreadTeam() {
+    resize(1);
+}
+
+// Stops the workers, then starts threads - 1 new ones.
+void ThreadTeam::resize(int threads) {
+    if (!workers_.empty()) {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+            generation_.fetch_add(1);
+        }
+        wake_.notify_all();
+        for (std::thread& w : workers_)
+            w.join();
+        workers_.clear();
+        stop_ = false;
+    }
+    threads_ = threads;
+    errors_.assign(std::size_t(threads), nullptr);
+    // (each worker waits for the generation after this one: a run posted before the
+    // thread got going is not missed)
+    const unsigned seen = generation_.load();
+    for (int t = 1; t < threads; ++t)
+        workers_.emplace_back([this, t, seen] { work(t, seen); });
+}
+
+void ThreadTeam::runJob(Job job, void* body) {
+    const int threads = maxThreads();
+    bool expected = false;
+    if (runThreads != 0 || threads == 1 || !busy_.compare_exchange_strong(expected, true)) {
+        const RunningIn alone(1); // one thread, or nested, or the team in use elsewhere
+        job(body, 0, 1);
+        return;
+    }
+    struct Release { // (the team is free again however this ends)
+        std::atomic<bool>& busy;
+        ~Release() { busy.store(false); }
+    } release{busy_};
+    if (threads != threads_) {
+        resize(threads);
+        const unsigned cores = std::thread::hardware_concurrency();
+        spinsBeforeYield.store(cores > 0 && unsigned(threads) > cores ? 0 : 1000);
+    }
+    job_ = job, body_ = body;
+    finished_.store(0, std::memory_order_relaxed);
+    // (seq_cst, as is the sleepers' count below: either this run sees a worker that went
+    // to sleep, or that worker sees this run's generation before it sleeps)
+    generation_.fetch_add(1);
+    if (sleepers_.load() > 0) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        wake_.notify_all();
+    }
+    try {
+        const RunningIn running(threads);
+        job(body, 0, threads);
+    } catch (...) {
+        errors_[0] = std::current_exception();
+    }
+    spinUntil([&] { return finished_.load(std::memory_order_acquire) == threads - 1; });
+    for (std::exception_ptr& e : errors_)
+        if (e) {
+            const std::exception_ptr first = e;
+            for (std::exception_ptr& other : errors_)
+                other = nullptr;
+            std::rethrow_exception(first);
+        }
+}
+
+void ThreadTeam::work(int t, unsigned seen) {
+    for (;;) {
+        // Spin a while (the next section of a step follows within microseconds), then
+        // sleep (the master is writing output, or the run is over).
+        const int spinning = 20 * spinsBeforeYield.load(std::memory_order_relaxed);
+        for (int spins = 0; generation_.load(std::memory_order_acquire) == seen; ++spins) {
+            if (spins < spinning) {
+                spinPause();
+            } else if (spins < spinning + 2000) {
+                std::this_thread::yield();
+            } else {
+                std::unique_lock<std::mutex> lock(mutex_);
+                sleepers_.fetch_add(1);
+                wake_.wait(lock, [&] { return generation_.load() != seen; });
+                sleepers_.fetch_sub(1);
+            }
+        }
+        seen = generation_.load(std::memory_order_acquire);
+        if (stop_) return;
+        try {
+            const RunningIn running(threads_);
+            job_(body_, t, threads_);
+        } catch (...) {
+            errors_[std::size_t(t)] = std::current_exception();
+        }
+        finished_.fetch_add(1, std::memory_order_release);
+    }
+}
+
+void ThreadTeam::barrier() {
+    if (runThreads <= 1) return;
+    const unsigned generation = barrierGeneration_.load(std::memory_order_acquire);
+    if (arrived_.fetch_add(1, std::memory_order_acq_rel) == threads_ - 1) {
+        arrived_.store(0, std::memory_order_relaxed);
+        barrierGeneration_.store(generation + 1, std::memory_order_release);
+        return;
+    }
+    spinUntil([&] { return barrierGeneration_.load(std::memory_order_acquire) != generation; });
+}
+
+} // namespace nami

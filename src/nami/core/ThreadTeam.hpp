@@ -1,0 +1,131 @@
+#pragma once
+// ThreadTeam: the solver's threads, kept waiting for work by spinning between the parallel
+// sections of a step, and the loops the solver runs on them (threadLoop, reduceOverThreads).
+// Why not OpenMP's own regions: on this project's VM (a PVM guest, where a system call
+// costs 1-2 us) libgomp enters the kernel (futex) at every region's start and every
+// barrier, even with its threads spinning: an empty region took 3.3 us and a barrier 1.6
+// us against 0.2 us for a barrier spinning in user space (measured, 2 threads); a step of
+// the dam break (dx 0.02, 7,032 particles, ~0.65 ms on 2 threads) made 47 futex calls,
+// ~11 % of its time, and the cheap per-particle loops between the passes ran no faster on
+// two threads than on one.
+// The team's size follows OpenMP's setting (omp_get_max_threads(): OMP_NUM_THREADS,
+// omp_set_num_threads), read at each run(), so a change between runs takes effect.
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <type_traits>
+#include <vector>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+namespace nami {
+
+class ThreadTeam {
+public:
+    // The process's team.
+    static ThreadTeam& shared();
+    // body(t, threads) on each of 'threads' threads (t = 0 the caller's), returning when
+    // all are done; an exception thrown by any of them is rethrown here (the first, by
+    // thread order). Called from inside a body, or while another thread runs the team,
+    // body(0, 1) runs on the caller alone (as a nested OpenMP region would).
+    template <class Body> void run(Body&& body) {
+        using B = std::remove_reference_t<Body>;
+        runJob([](void* b, int t, int threads) { (*static_cast<B*>(b))(t, threads); },
+               static_cast<void*>(&body));
+    }
+    // Inside a body: every thread of the run waits here for the others.
+    void barrier();
+    // The most threads a run takes: OpenMP's setting.
+    static int maxThreads();
+    ~ThreadTeam();
+
+private:
+    using Job = void (*)(void*, int, int);
+    void runJob(Job job, void* body);
+    void resize(int threads);
+    void work(int t, unsigned seen); // a worker's loop, from generation 'seen' on
+
+    std::vector<std::thread> workers_;
+    int threads_ = 1;                     // of the current run: workers_.size() + 1
+    std::atomic<bool> busy_{false};       // a run in progress
+    std::atomic<unsigned> generation_{0}; // one more at each run (and at the workers' stop)
+    std::atomic<int> finished_{0};        // workers done with the current run
+    std::atomic<int> sleepers_{0};        // workers asleep on wake_
+    std::atomic<int> arrived_{0};         // at the current barrier
+    std::atomic<unsigned> barrierGeneration_{0};
+    bool stop_ = false;
+    Job job_ = nullptr;
+    void* body_ = nullptr;
+    std::vector<std::exception_ptr> errors_; // per thread
+    std::mutex mutex_;
+    std::condition_variable wake_;
+};
+
+// One turn of a spin-wait (tells the core it spins: the other hardware thread or, under a
+// hypervisor, the other guest gets the cycles).
+inline void spinPause() {
+#if defined(__x86_64__) || defined(__i386__)
+    _mm_pause();
+#endif
+}
+// How many turns a wait spins before it yields the core to others: none when the team has
+// more threads than the machine has cores (a spinning thread would hold the core that the
+// thread it waits for needs: the dam break on 4 threads on 2 cores took 43.6 s so, against
+// 5.0 s on one); set by each run.
+inline std::atomic<int> spinsBeforeYield{1000};
+// Spins a while, then yields the core, until done().
+template <class Done> inline void spinUntil(Done&& done) {
+    const int spins = spinsBeforeYield.load(std::memory_order_relaxed);
+    for (int turn = 0; !done(); ++turn)
+        if (turn < spins)
+            spinPause();
+        else
+            std::this_thread::yield();
+}
+
+// The part [begin, end) of [0, n) thread t of 'threads' takes: equal consecutive chunks.
+struct IndexRange {
+    long begin, end;
+};
+inline IndexRange equalChunk(long n, int t, int threads) {
+    return {n * t / threads, n * (t + 1) / threads};
+}
+
+// body(i) for i in [0, n) on the shared team, each thread over one equal chunk; serially
+// below 'minParallel' items (too little work to share).
+template <class Body> void threadLoop(long n, Body&& body, long minParallel = 0) {
+    if (n < minParallel) {
+        for (long i = 0; i < n; ++i)
+            body(i);
+        return;
+    }
+    ThreadTeam::shared().run([&](int t, int threads) {
+        const auto [begin, end] = equalChunk(n, t, threads);
+        for (long i = begin; i < end; ++i)
+            body(i);
+    });
+}
+
+// Each thread's part(t, threads), combined in thread order: combine(partial_0, partial_1),
+// then with partial_2, ... (a fixed order for a given thread count).
+template <class T, class Part, class Combine> T reduceOverThreads(Part&& part, Combine&& combine) {
+    struct alignas(64) Slot { // (one cache line each: no false sharing)
+        T value;
+    };
+    std::vector<Slot> slots(std::size_t(ThreadTeam::maxThreads()));
+    int used = 1;
+    ThreadTeam::shared().run([&](int t, int threads) {
+        if (t == 0) used = threads;
+        slots[std::size_t(t)].value = part(t, threads);
+    });
+    T result = slots[0].value;
+    for (int t = 1; t < used; ++t)
+        result = combine(result, slots[std::size_t(t)].value);
+    return result;
+}
+
+} // namespace nami
