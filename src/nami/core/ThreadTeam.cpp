@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <omp.h>
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 namespace nami {
 
@@ -14,6 +17,14 @@ struct RunningIn { // runThreads set for a scope, then restored
     explicit RunningIn(int threads) : saved(runThreads) { runThreads = threads; }
     ~RunningIn() { runThreads = saved; }
 };
+// The cores this process may run on (its affinity mask, as nproc counts them).
+int usableCores() {
+#ifdef __linux__
+    cpu_set_t set;
+    if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+#endif
+    return std::max(1, int(std::thread::hardware_concurrency()));
+}
 } // namespace
 
 ThreadTeam& ThreadTeam::shared() {
@@ -66,8 +77,7 @@ void ThreadTeam::runJob(Job job, void* body) {
     } release{busy_};
     if (threads != threads_) {
         resize(threads);
-        const unsigned cores = std::thread::hardware_concurrency();
-        spinsBeforeYield.store(cores > 0 && unsigned(threads) > cores ? 0 : 1000);
+        spinsBeforeYield.store(threads > usableCores() ? 0 : 1000);
     }
     job_ = job, body_ = body;
     finished_.store(0, std::memory_order_relaxed);
