@@ -6,8 +6,8 @@
 // barrier, even with its threads spinning: an empty region took 3.3 us and a barrier 1.6
 // us against 0.2 us for a barrier spinning in user space (measured, 2 threads); a step of
 // the dam break (dx 0.02, 7,032 particles, ~0.65 ms on 2 threads) made 47 futex calls,
-// ~11 % of its time, and the cheap per-particle loops between the passes ran no faster on
-// two threads than on one.
+// and the cheap per-particle loops between the passes ran no faster on two threads than
+// on one. On this team the run takes ~10 % less on two threads (bench/README.md).
 // The team's size follows OpenMP's setting (omp_get_max_threads(): OMP_NUM_THREADS,
 // omp_set_num_threads), read at each run(), so a change between runs takes effect.
 #include <atomic>
@@ -73,9 +73,9 @@ inline void spinPause() {
 #endif
 }
 // How many turns a wait spins before it yields the core to others: none when the team has
-// more threads than the machine has cores (a spinning thread would hold the core that the
-// thread it waits for needs: the dam break on 4 threads on 2 cores took 43.6 s so, against
-// 5.0 s on one); set by each run.
+// more threads than the cores the process may use (a spinning thread would hold the core
+// that the thread it waits for needs: the dam break on 4 threads on 2 cores took 43.6 s so,
+// against 5.0 s on one, 4.1 s yielding); set when the team is resized.
 inline std::atomic<int> spinsBeforeYield{1000};
 // Spins a while, then yields the core, until done().
 template <class Done> inline void spinUntil(Done&& done) {
