@@ -9,10 +9,8 @@
 
 namespace nami {
 
-namespace {
-// (the reductions' combination of a maximum)
-constexpr auto largest = [](double a, double b) { return std::max(a, b); };
-} // namespace
+// The reductions' combination of a maximum.
+static constexpr auto largest = [](double a, double b) { return std::max(a, b); };
 
 Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     : settings_(settings), kernel_(makeKernel(settings.scheme.kernel, settings.scheme.h)),
