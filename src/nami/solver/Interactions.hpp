@@ -116,15 +116,25 @@ template <class S> struct ParticleFactorsOf {
     // (each thread over its particleRange of 'cells')
     void update(const Particles& pa, const TaitEos& eos, bool needSoundSpeed,
                 const CellStencil* cells = nullptr) {
+        prepare(pa, eos, needSoundSpeed);
+        forEachParticle(cells, int(pa.size()), [&](int a) { fill(pa, a); });
+        pending = nullptr;
+    }
+    // The same left to the pass's first loop over the particles (computeAcceleration), which
+    // fills each particle's factors there: one loop over the particles fewer per step.
+    void prepare(const Particles& pa, const TaitEos& eos, bool needSoundSpeed) {
         volume.resize(pa.size()), pOverRho2.resize(pa.size());
         if (needSoundSpeed) soundSpeed.resize(pa.size());
-        forEachParticle(cells, int(pa.size()), [&](int a) {
-            const std::size_t i = std::size_t(a);
-            const double invRho = 1 / pa.rho[i];
-            volume[i] = S(pa.m[i] * invRho);
-            pOverRho2[i] = S(pa.p[i] * invRho * invRho);
-            if (needSoundSpeed) soundSpeed[i] = S(eos.soundSpeed(pa.rho[i]));
-        });
+        pending = &eos, pendingSoundSpeed = needSoundSpeed;
+    }
+    const TaitEos* pending = nullptr; // prepared, not yet filled
+    bool pendingSoundSpeed = false;
+    void fill(const Particles& pa, int a) {
+        const std::size_t i = std::size_t(a);
+        const double invRho = 1 / pa.rho[i];
+        volume[i] = S(pa.m[i] * invRho);
+        pOverRho2[i] = S(pa.p[i] * invRho * invRho);
+        if (pendingSoundSpeed) soundSpeed[i] = S(pending->soundSpeed(pa.rho[i]));
     }
 };
 using ParticleFactors = ParticleFactorsOf<double>;
@@ -281,7 +291,9 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     // along the vertical seawall's crest at dx 0.04, within its first layer, and was drawn
     // 1.2 dx into the wall at its edge. (Its pairs with fluid particles lie beyond the
     // kernel.)
+    const bool fillFactors = f.pending != nullptr;
     forEachParticle(&cells, n, [&](int a) {
+        if (fillFactors) f.fill(pa, a); // (a's own factors: the loop reads no other's)
         const bool drop =
             type[a] == 0 && p[a] < 0 &&
             !hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluidD, radius2);
@@ -292,6 +304,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                 gb[k][a] = 0;
         state.fill(a);
     });
+    f.pending = nullptr;
 
     forEachInBands(
         cells, [&](int a) __attribute__((always_inline)) {
@@ -454,15 +467,25 @@ template <class S> struct DensityRateFactorsOf {
     // (each thread over its particleRange of 'cells')
     void update(const Particles& pa, const TaitEos& eos, bool hydrostatic = true,
                 const CellStencil* cells = nullptr) {
+        prepare(pa, eos, hydrostatic);
+        forEachParticle(cells, int(pa.size()), [&](int a) { fill(pa, a); });
+        pending = nullptr;
+    }
+    // The same left to computeDensityRate's first loop over the particles (as
+    // ParticleFactorsOf::prepare).
+    void prepare(const Particles& pa, const TaitEos& eos, bool hydrostatic = true) {
         diffusionWeight.resize(pa.size());
         if (hydrostatic) rhoOverC2.resize(pa.size());
-        forEachParticle(cells, int(pa.size()), [&](int a) {
-            const std::size_t i = std::size_t(a);
-            diffusionWeight[i] = S(pa.type[i] == 0 ? pa.m[i] / pa.rho[i] : 0.0);
-            if (!hydrostatic) return;
-            const double c = eos.soundSpeed(pa.rho[i]);
-            rhoOverC2[i] = S(pa.rho[i] / (c * c));
-        });
+        pending = &eos, pendingHydrostatic = hydrostatic;
+    }
+    const TaitEos* pending = nullptr; // prepared, not yet filled
+    bool pendingHydrostatic = false;
+    void fill(const Particles& pa, int a) {
+        const std::size_t i = std::size_t(a);
+        diffusionWeight[i] = S(pa.type[i] == 0 ? pa.m[i] / pa.rho[i] : 0.0);
+        if (!pendingHydrostatic) return;
+        const double c = pending->soundSpeed(pa.rho[i]);
+        rhoOverC2[i] = S(pa.rho[i] / (c * c));
     }
 };
 using DensityRateFactors = DensityRateFactorsOf<double>;
@@ -505,10 +528,13 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     // the fluid particles within the kernel, a itself among them)
     S* __restrict sum = sumsInPrecision(D, f.sum);
     S* __restrict within = f.fluidWithin.data();
+    const bool fillFactors = f.pending != nullptr;
     forEachParticle(&cells, n, [&](int a) {
+        if (fillFactors) f.fill(pa, a); // (a's own factors: the loop reads no other's)
         sum[a] = 0, within[a] = type[a] == 0 ? 1 : 0;
         state.fill(a);
     });
+    f.pending = nullptr;
 
     forEachInBands(
         cells, [&](int a) __attribute__((always_inline)) {

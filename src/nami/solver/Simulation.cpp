@@ -247,7 +247,8 @@ template <class S> void Simulation::momentumPass(PassFactors<S>& f, bool release
     std::visit(
         [&](const auto& k) {
             using K = std::decay_t<decltype(k)>;
-            f.momentum.update(pa_, prm_.eos, prm_.alpha > 0 || prm_.beta > 0, &stencil_);
+            f.momentum.prepare(pa_, prm_.eos,
+                               prm_.alpha > 0 || prm_.beta > 0); // (filled by the pass)
             // The delta-SPH diffusion's gradients come from this pass (same positions and
             // densities as the density pass that follows).
             const bool gradient = diffusion_ == DiffusionTerm::DeltaSPH;
@@ -299,7 +300,8 @@ template <class S> void Simulation::densityPass(PassFactors<S>& f) {
     };
     borrow();
     if (diffusion)
-        f.density.update(pa_, prm_.eos, diffusion_ == DiffusionTerm::MolteniColagrossi, &stencil_);
+        f.density.prepare(pa_, prm_.eos,
+                          diffusion_ == DiffusionTerm::MolteniColagrossi); // (by the pass)
     std::visit(
         [&](const auto& k) {
             using K = std::decay_t<decltype(k)>;
@@ -391,8 +393,7 @@ void Simulation::movePaddle(double t) {
 
 void Simulation::step(double dt) {
     movePaddle(time_);
-    refreshNeighbours();
-    switch (settings_.scheme.integrator) {
+    switch (settings_.scheme.integrator) { // (each one first refreshes the stencil: interact())
     case IntegratorKind::SymplecticEuler:
         symplecticEuler(dt);
         break;
@@ -514,12 +515,22 @@ double Simulation::maxSpeed() const {
 }
 
 double Simulation::stableTimeStep() const {
-    const double rhoMax = reduceOverParticles(
-        &stencil_, int(pa_.size()), settings_.eos.rho0,
-        [&](int i) { return pa_.type[i] == 0 ? pa_.rho[i] : 0.0; }, largest);
+    struct Largest {
+        double rho, v2;
+    };
+    const Largest most = reduceOverParticles( // (both in one pass over the particles)
+        &stencil_, int(pa_.size()), Largest{settings_.eos.rho0, 0.0},
+        [&](int i) {
+            return pa_.type[i] == 0
+                       ? Largest{pa_.rho[i], pa_.vx[i] * pa_.vx[i] + pa_.vz[i] * pa_.vz[i]}
+                       : Largest{0.0, 0.0};
+        },
+        [](Largest a, Largest b) {
+            return Largest{largest(a.rho, b.rho), largest(a.v2, b.v2)};
+        });
     const double h = settings_.scheme.h;
-    const double cMax = settings_.eos.soundSpeed(rhoMax);
-    const double dtAcoustic = settings_.courant * h / (cMax + maxSpeed());
+    const double cMax = settings_.eos.soundSpeed(most.rho);
+    const double dtAcoustic = settings_.courant * h / (cMax + std::sqrt(most.v2));
     const double dtForce = maxAcc_ > 0 ? settings_.forceFactor * std::sqrt(h / maxAcc_) : 1e300;
     return std::min(dtAcoustic, dtForce);
 }
@@ -555,6 +566,21 @@ std::string Simulation::checkState() const {
                       pa_.x[i] >= domainX0_ && pa_.x[i] <= domainX1_ && pa_.z[i] >= domainZ0_,
                       pa_.rho[i] / rho0};
     };
+    // First whether any fluid particle may be unsound, by comparisons alone (no division;
+    // this runs every step): a density band a little narrower than health()'s, so that
+    // every particle it calls unsound is caught here too.
+    const double lo = 0.7 * rho0 * (1 + 1e-9), hi = 1.3 * rho0 * (1 - 1e-9);
+    const long suspects = reduceOverParticles(
+        &stencil_, int(pa_.size()), 0L,
+        [&](int i) {
+            const double x = pa_.x[i], z = pa_.z[i], rho = pa_.rho[i];
+            const bool plausible = std::isfinite(z) && std::isfinite(pa_.vx[i]) &&
+                                   std::isfinite(pa_.vz[i]) && x >= domainX0_ && x <= domainX1_ &&
+                                   z >= domainZ0_ && rho > lo && rho < hi; // (false for any NaN)
+            return long(pa_.type[i] == 0 && !plausible);
+        },
+        std::plus<long>());
+    if (suspects == 0) return "";
     // The first unsound fluid particle in memory (the same one whatever the thread count).
     const long n = long(pa_.size());
     const long firstBad = reduceOverParticles(
