@@ -460,8 +460,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
 // S: the passes' precision (in single, also the pass's copies and sums: ParticleFactorsOf).
 template <class S> struct DensityRateFactorsOf {
     std::vector<S> diffusionWeight, rhoOverC2;
-    std::vector<S> gradRhoX, gradRhoZ; // renormalised density gradient (delta-SPH only)
-    std::vector<S> fluidWithin;
+    std::vector<S> gradRhoX, gradRhoZ;  // renormalised density gradient (delta-SPH only)
     std::vector<S> vx, vz, rho, m, sum; // (single precision only)
     // rho / c^2 only with 'hydrostatic' (the Molteni-Colagrossi form's: a power per particle).
     // (each thread over its particleRange of 'cells')
@@ -505,7 +504,6 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
                         std::vector<double>& D) {
     using V = LanesOf<S>;
     const int n = int(pa.size());
-    const std::size_t size = pa.size();
     const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
     const StateInPrecision<S> state(pa, prm.eos, f);
     const S* __restrict vxS = state.vx, * __restrict vzS = state.vz;
@@ -514,24 +512,20 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     const S* __restrict rhoOverC2 = f.rhoOverC2.data();
     const S* __restrict gx = f.gradRhoX.data();
     const S* __restrict gz = f.gradRhoZ.data();
-    const S* __restrict fluid = cells.fluidWeightAs<S>();
     const int* __restrict type = pa.type.data();
     const double h = kernel.h;
     const S halfG = S(-0.5 * prm.g.z);
     const S twoCoefficient = S(2 * prm.diffusion); // 2 delta h c0
     const S coefficient = S(prm.diffusion);
     const S eps2 = S(0.01 * h * h);
-    const S radius2 = S(kernel.radius() * kernel.radius());
+    const double radius2 = kernel.radius() * kernel.radius();
     constexpr bool diffusion = Diffusion != DiffusionTerm::None;
-    f.fluidWithin.resize(size);
-    // (the sums of the kernel gradient's shape times the pair's term, scaled at the end;
-    // the fluid particles within the kernel, a itself among them)
+    // (the sums of the kernel gradient's shape times the pair's term, scaled at the end)
     S* __restrict sum = sumsInPrecision(D, f.sum);
-    S* __restrict within = f.fluidWithin.data();
     const bool fillFactors = f.pending != nullptr;
     forEachParticle(&cells, n, [&](int a) {
         if (fillFactors) f.fill(pa, a); // (a's own factors: the loop reads no other's)
-        sum[a] = 0, within[a] = type[a] == 0 ? 1 : 0;
+        sum[a] = 0;
         state.fill(a);
     });
     f.pending = nullptr;
@@ -546,18 +540,15 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
             const S rhoOverC2A = Diffusion == DiffusionTerm::MolteniColagrossi ? rhoOverC2[a] : 0;
             const S gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
             const S gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
-            V sumA{}, withinA{};
+            V sumA{};
             forEachLaterCandidateBlock<V>(
                 cells.runs(std::size_t(a)), a, n,
-                [ =, &sumA, &withinA ](int b0, auto weight) __attribute__((always_inline)) {
+                [ =, &sumA ](int b0, auto weight) __attribute__((always_inline)) {
                     using T = decltype(weight);
                     const T dx = differenceLanes<T>(xa, x + b0),
                             dz = differenceLanes<T>(za, z + b0);
                     const T r2 = dx * dx + dz * dz;
                     const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
-                    const T inKernel = select(r2 < radius2, weight, splat<T>(0));
-                    accumulate(withinA, inKernel * loadLanes<T>(fluid + b0));
-                    if (aFluid) addTo(within + b0, inKernel);
                     // (v_a - v_b) . r_ab, the same for b: both differences change sign
                     const T vDotR =
                         (vxa - loadLanes<T>(vxS + b0)) * dx + (vza - loadLanes<T>(vzS + b0)) * dz;
@@ -591,16 +582,21 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
                 });
             if (!aFluid) return;
             sum[a] = S(sum[a] + sumLanes(sumA));
-            within[a] = S(within[a] + sumLanes(withinA));
         });
 
     // A particle with no fluid particle within its kernel is a drop in the air: the sum,
     // over wall particles alone, says nothing of its volume (a drop hopping down a dry slope
-    // drove it below 0.7 rho0), so it keeps the density it left with.
+    // drove it below 0.7 rho0), so it keeps the density it left with. (Asked here, not
+    // counted in the pass: in the water the answer is the particle next to it in memory,
+    // where the count cost a load and a store per block of candidates.)
     const double scale = kernel.gradShapeScale();
     double* rate = D.data(); // (the same array as sum in double precision)
+    const double* __restrict fluidD = cells.fluidWeight();
     forEachParticle(&cells, n, [&](int a) {
-        rate[a] = type[a] == 0 && within[a] > 1 ? scale * double(sum[a]) : 0.0;
+        rate[a] = type[a] == 0 &&
+                          hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluidD, radius2)
+                      ? scale * double(sum[a])
+                      : 0.0;
     });
 }
 

@@ -293,7 +293,6 @@ template <class S> void Simulation::densityPass(PassFactors<S>& f) {
     auto borrow = [&] {
         f.density.diffusionWeight.swap(f.momentum.volume);
         f.density.rhoOverC2.swap(f.momentum.pOverRho2);
-        f.density.fluidWithin.swap(f.momentum.nearestWall);
         f.density.vx.swap(f.momentum.vx), f.density.vz.swap(f.momentum.vz);
         f.density.rho.swap(f.momentum.rho), f.density.m.swap(f.momentum.m);
         f.density.sum.swap(f.momentum.sumX);
