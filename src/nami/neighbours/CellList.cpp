@@ -1,5 +1,7 @@
 #include "nami/neighbours/CellList.hpp"
 
+#include "nami/core/ThreadTeam.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -17,38 +19,46 @@ void CellList::build(const std::vector<double>& x, const std::vector<double>& z,
         sorted_.clear();
         return;
     }
-    const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
-    const auto [zmin, zmax] = std::minmax_element(z.begin(), z.end());
-    x0_ = *xmin;
-    z0_ = *zmin;
+    // The extent and each particle's cell on the solver's threads (the counting and
+    // filling below stay serial: their order is the particles').
+    struct Box {
+        double x0, x1, z0, z1;
+    };
+    const Box box = reduceOverThreads<Box>(
+        [&](int t, int threads) {
+            const auto [begin, end] = equalChunk(n, t, threads);
+            Box b{x[0], x[0], z[0], z[0]};
+            for (long i = begin; i < end; ++i) {
+                const double px = x[std::size_t(i)], pz = z[std::size_t(i)];
+                b.x0 = std::min(b.x0, px), b.x1 = std::max(b.x1, px);
+                b.z0 = std::min(b.z0, pz), b.z1 = std::max(b.z1, pz);
+            }
+            return b;
+        },
+        [](Box a, Box b) {
+            return Box{std::min(a.x0, b.x0), std::max(a.x1, b.x1), std::min(a.z0, b.z0),
+                       std::max(a.z1, b.z1)};
+        });
+    x0_ = box.x0;
+    z0_ = box.z0;
     invSize_ = 1.0 / cellSize;
-    nx_ = int((*xmax - x0_) * invSize_) + 1;
-    nz_ = int((*zmax - z0_) * invSize_) + 1;
+    nx_ = int((box.x1 - x0_) * invSize_) + 1;
+    nz_ = int((box.z1 - z0_) * invSize_) + 1;
     columnMajor_ = nz_ <= nx_;
     const int cells = nx_ * nz_;
     cellIndex_.resize(std::size_t(n));
-    cellStart_.assign(std::size_t(cells) + 1, 0);
-    for (int i = 0; i < n; ++i) {
+    threadLoop(n, [&](long i) {
         cellIndex_[std::size_t(i)] = cellOf(x[std::size_t(i)], z[std::size_t(i)]);
+    });
+    cellStart_.assign(std::size_t(cells) + 1, 0);
+    for (int i = 0; i < n; ++i)
         ++cellStart_[std::size_t(cellIndex_[std::size_t(i)]) + 1];
-    }
     for (int c = 0; c < cells; ++c)
         cellStart_[std::size_t(c) + 1] += cellStart_[std::size_t(c)];
     sorted_.resize(std::size_t(n));
     fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (int i = 0; i < n; ++i)
         sorted_[std::size_t(fill_[std::size_t(cellIndex_[std::size_t(i)])]++)] = i;
-}
-
-void CellList::cellCoords(double px, double pz, int& ix, int& iz) const {
-    ix = std::clamp(int((px - x0_) * invSize_), 0, nx_ - 1);
-    iz = std::clamp(int((pz - z0_) * invSize_), 0, nz_ - 1);
-}
-
-int CellList::cellOf(double px, double pz) const {
-    int ix, iz;
-    cellCoords(px, pz, ix, iz);
-    return cellIndex(ix, iz);
 }
 
 int CellList::stencilRuns(int ix, int iz, int reach, int* first, int* last) const {

@@ -4,6 +4,7 @@
 // Cells are numbered along the domain's shorter side first (down a column of a flume),
 // so the 3 x 3 cells around a particle are three runs of consecutive cells, each a short
 // run of particles once memory is in cell order: neighbours are near in memory too.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -22,8 +23,16 @@ public:
     int nx() const { return nx_; }
     int nz() const { return nz_; }
     int cellIndex(int ix, int iz) const { return columnMajor_ ? ix * nz_ + iz : iz * nx_ + ix; }
-    int cellOf(double px, double pz) const;
-    void cellCoords(double px, double pz, int& ix, int& iz) const;
+    // (inline: called for every particle at every rebuild)
+    int cellOf(double px, double pz) const {
+        int ix, iz;
+        cellCoords(px, pz, ix, iz);
+        return cellIndex(ix, iz);
+    }
+    void cellCoords(double px, double pz, int& ix, int& iz) const {
+        ix = std::clamp(int((px - x0_) * invSize_), 0, nx_ - 1);
+        iz = std::clamp(int((pz - z0_) * invSize_), 0, nz_ - 1);
+    }
     // Particles of cell c: sorted()[cellStart()[c] .. cellStart()[c+1]).
     const std::vector<int>& cellStart() const { return cellStart_; }
     const std::vector<int>& sorted() const { return sorted_; }

@@ -19,10 +19,17 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
                         const std::vector<double>& z, const std::vector<int>& type) {
     const long n = long(x.size());
     cellRuns_.resize(std::size_t(cells.nx()) * std::size_t(cells.nz()));
+    // (only the cells that hold particles: no other is looked up)
+    const std::vector<int>& cellStart = cells.cellStart();
+    auto holdsParticles = [&](int c) {
+        return cellStart[std::size_t(c) + 1] > cellStart[std::size_t(c)];
+    };
     threadLoop(cells.nx(), [&](long ix) {
         for (int iz = 0; iz < cells.nz(); ++iz) {
-            Runs& r = cellRuns_[std::size_t(cells.cellIndex(int(ix), iz))];
-            r.count = cells.stencilRuns(int(ix), iz, reach, r.first, r.last);
+            const int c = cells.cellIndex(int(ix), iz);
+            Runs& r = cellRuns_[std::size_t(c)];
+            r.count =
+                holdsParticles(c) ? cells.stencilRuns(int(ix), iz, reach, r.first, r.last) : 0;
         }
     });
     // Fluid particles before each place in memory, to tell the cells with fluid in reach.

@@ -33,20 +33,22 @@ void Particles::permute(const std::vector<std::size_t>& order) {
 
 namespace {
 template <class Index>
-void permuteArrays(Particles& pa, const std::vector<Index>& order, PermuteScratch& scratch) {
-    for (auto* v : {&pa.x, &pa.z, &pa.vx, &pa.vz, &pa.rho, &pa.p, &pa.m})
-        reorder(*v, order, scratch.reals);
-    reorder(pa.type, order, scratch.ints);
-    reorder(pa.id, order, scratch.ids);
+void permuteArrays(Particles& pa, const std::vector<Index>& order, PermuteScratch& scratch,
+                   const std::vector<std::vector<double>*>& alongside) {
+    std::vector<std::vector<double>*> reals{&pa.x, &pa.z, &pa.vx, &pa.vz, &pa.rho, &pa.p, &pa.m};
+    reals.insert(reals.end(), alongside.begin(), alongside.end());
+    reorderArrays(order, scratch, reals, &pa.type, &pa.id);
 }
 } // namespace
 
-void Particles::permute(const std::vector<std::size_t>& order, PermuteScratch& scratch) {
-    permuteArrays(*this, order, scratch);
+void Particles::permute(const std::vector<std::size_t>& order, PermuteScratch& scratch,
+                        const std::vector<std::vector<double>*>& alongside) {
+    permuteArrays(*this, order, scratch, alongside);
 }
 
-void Particles::permute(const std::vector<int>& order, PermuteScratch& scratch) {
-    permuteArrays(*this, order, scratch);
+void Particles::permute(const std::vector<int>& order, PermuteScratch& scratch,
+                        const std::vector<std::vector<double>*>& alongside) {
+    permuteArrays(*this, order, scratch, alongside);
 }
 
 std::vector<std::size_t> Particles::idOrder() const {

@@ -49,23 +49,48 @@ struct Particles {
     // order listing only some particles keeps just those (compaction).
     void permute(const std::vector<std::size_t>& order);
     // The same through scratch arrays the caller keeps (see PermuteScratch).
-    void permute(const std::vector<std::size_t>& order, PermuteScratch& scratch);
-    void permute(const std::vector<int>& order, PermuteScratch& scratch);
+    // 'alongside': arrays kept beside the particles' (one value per particle, or as many as
+    // 'order' lists), reordered with them.
+    void permute(const std::vector<std::size_t>& order, PermuteScratch& scratch,
+                 const std::vector<std::vector<double>*>& alongside = {});
+    void permute(const std::vector<int>& order, PermuteScratch& scratch,
+                 const std::vector<std::vector<double>*>& alongside = {});
     // The indices in ascending id order: the order of the particle files a time folder
     // holds, whatever the order in memory.
     std::vector<std::size_t> idOrder() const;
 };
 
-// v[k] = (old) v[order[k]], gathered through 'scratch', which then holds v's old storage for
-// the next array of the same type: one allocation per type and reordering, not one per
-// array (a fresh block is fresh pages, and page faults serialise the threads).
-template <class T, class Index>
-void reorder(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>& scratch) {
-    scratch.resize(order.size());
+// Each array v of 'reals', 'ints', 'ids': v[k] = (old) v[order[k]], gathered through the
+// scratch array of its type, which then holds v's old storage for the next array of that
+// type: one allocation per type and reordering, not one per array (a fresh block is fresh
+// pages, and page faults serialise the threads). All in one run of the team: each thread
+// gathers its chunk of an array, then the array takes the gathered storage, array after
+// array (a rebuild reorders a dozen or more arrays; serially, below 8,192 particles, the
+// worker waited while the main thread gathered them alone, from memory the worker's core
+// had last written).
+template <class Index>
+void reorderArrays(const std::vector<Index>& order, PermuteScratch& scratch,
+                   const std::vector<std::vector<double>*>& reals, std::vector<int>* ints,
+                   std::vector<std::int64_t>* ids) {
     const long n = long(order.size());
-    threadLoop(
-        n, [&](long k) { scratch[std::size_t(k)] = v[std::size_t(order[std::size_t(k)])]; }, 8192);
-    v.swap(scratch);
+    scratch.reals.resize(std::size_t(n));
+    if (ints) scratch.ints.resize(std::size_t(n));
+    if (ids) scratch.ids.resize(std::size_t(n));
+    ThreadTeam& team = ThreadTeam::shared();
+    team.run([&](int t, int threads) {
+        const auto [begin, end] = equalChunk(n, t, threads);
+        auto gather = [&](auto& v, auto& into) {
+            for (long k = begin; k < end; ++k)
+                into[std::size_t(k)] = v[std::size_t(order[std::size_t(k)])];
+            team.barrier();
+            if (t == 0) v.swap(into), into.resize(std::size_t(n)); // (old storage, >= n)
+            team.barrier();
+        };
+        for (std::vector<double>* v : reals)
+            gather(*v, scratch.reals);
+        if (ints) gather(*ints, scratch.ints);
+        if (ids) gather(*ids, scratch.ids);
+    });
 }
 
 } // namespace nami

@@ -83,14 +83,12 @@ void Simulation::buildNeighbours() {
                       [id](int a, int b) { return id[a] < id[b]; });
         });
     }
-    pa_.permute(order, permuteScratch_);
-    auto apply = [&](std::vector<double>& v) {
-        if (v.size() == order.size()) reorder(v, order, permuteScratch_.reals);
-    };
     // Everything kept per particle, so that a rebuild may come at any pass of a step.
-    apply(vx0_), apply(vz0_), apply(rho0_), apply(x0_), apply(z0_);
-    apply(ax_), apply(az_), apply(D_);
-    apply(xBuild_), apply(zBuild_);
+    std::vector<std::vector<double>*> alongside;
+    for (std::vector<double>* v :
+         {&vx0_, &vz0_, &rho0_, &x0_, &z0_, &ax_, &az_, &D_, &xBuild_, &zBuild_})
+        if (v->size() == order.size()) alongside.push_back(v);
+    pa_.permute(order, permuteScratch_, alongside);
     indexPaddle();
     stencil_.build(cells, xBuild_, zBuild_, pa_.type); // (the same cells, now in order)
     listValid_ = true;
@@ -156,11 +154,10 @@ void Simulation::removeMarked(const std::vector<char>& marks) {
 }
 
 void Simulation::compact(const std::vector<std::size_t>& keep) {
-    pa_.permute(keep, permuteScratch_); // a permutation onto a subset: compaction
-    auto apply = [&](std::vector<double>& v) {
-        if (!v.empty()) reorder(v, keep, permuteScratch_.reals);
-    };
-    apply(vx0_), apply(vz0_), apply(rho0_), apply(ax_), apply(az_), apply(D_);
+    std::vector<std::vector<double>*> alongside;
+    for (std::vector<double>* v : {&vx0_, &vz0_, &rho0_, &ax_, &az_, &D_})
+        if (!v->empty()) alongside.push_back(v);
+    pa_.permute(keep, permuteScratch_, alongside); // a permutation onto a subset: compaction
     indexPaddle();
     listValid_ = false;
 }
