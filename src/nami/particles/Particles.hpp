@@ -72,25 +72,35 @@ template <class Index>
 void reorderArrays(const std::vector<Index>& order, PermuteScratch& scratch,
                    const std::vector<std::vector<double>*>& reals, std::vector<int>* ints,
                    std::vector<std::int64_t>* ids) {
-    const long n = long(order.size());
-    scratch.reals.resize(std::size_t(n));
-    if (ints) scratch.ints.resize(std::size_t(n));
-    if (ids) scratch.ids.resize(std::size_t(n));
+    const std::size_t n = order.size();
+    scratch.reals.resize(n);
+    if (ints) scratch.ints.resize(n);
+    if (ids) scratch.ids.resize(n);
+    // Array k is gathered into the storage array k - 1 had (the scratch for the first), once
+    // every thread is done reading that: one barrier per array; the vectors take their new
+    // storage after the run (swaps along the chain).
+    std::vector<const double*> from(reals.size());
+    std::vector<double*> into(reals.size());
+    for (std::size_t k = 0; k < reals.size(); ++k)
+        from[k] = reals[k]->data(), into[k] = k == 0 ? scratch.reals.data() : reals[k - 1]->data();
     ThreadTeam& team = ThreadTeam::shared();
     team.run([&](int t, int threads) {
-        const auto [begin, end] = equalChunk(n, t, threads);
-        auto gather = [&](auto& v, auto& into) {
+        const auto [begin, end] = equalChunk(long(n), t, threads);
+        auto gather = [&](const auto* source, auto* target) {
             for (long k = begin; k < end; ++k)
-                into[std::size_t(k)] = v[std::size_t(order[std::size_t(k)])];
-            team.barrier();
-            if (t == 0) v.swap(into), into.resize(std::size_t(n)); // (old storage, >= n)
-            team.barrier();
+                target[k] = source[order[std::size_t(k)]];
         };
-        for (std::vector<double>* v : reals)
-            gather(*v, scratch.reals);
-        if (ints) gather(*ints, scratch.ints);
-        if (ids) gather(*ids, scratch.ids);
+        for (std::size_t k = 0; k < reals.size(); ++k) {
+            if (k > 0) team.barrier(); // (array k - 1 read by all: its storage is free)
+            gather(from[k], into[k]);
+        }
+        if (ints) gather(ints->data(), scratch.ints.data());
+        if (ids) gather(ids->data(), scratch.ids.data());
     });
+    for (std::vector<double>* v : reals) // (each takes its gathered storage, of size >= n)
+        v->swap(scratch.reals), v->resize(n);
+    if (ints) ints->swap(scratch.ints), ints->resize(n);
+    if (ids) ids->swap(scratch.ids), ids->resize(n);
 }
 
 } // namespace nami
