@@ -1,0 +1,83 @@
+// Simulation's checks of its own state, run every step: whether any fluid particle has
+// gone unsound (non-finite, out through a wall, density out of its plausible band), and
+// the particle to name when the time step collapses.
+#include "nami/solver/Simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+namespace nami {
+
+std::string Simulation::checkState() const {
+    const double rho0 = settings_.eos.rho0;
+    struct Health {
+        bool finite, inside;
+        double ratio;
+        bool sound() const { return finite && inside && ratio > 0.7 && ratio < 1.3; }
+    };
+    auto health = [&](std::size_t i) {
+        return Health{std::isfinite(pa_.x[i]) && std::isfinite(pa_.z[i]) &&
+                          std::isfinite(pa_.vx[i]) && std::isfinite(pa_.vz[i]) &&
+                          std::isfinite(pa_.rho[i]),
+                      pa_.x[i] >= domainX0_ && pa_.x[i] <= domainX1_ && pa_.z[i] >= domainZ0_,
+                      pa_.rho[i] / rho0};
+    };
+    // First whether any fluid particle may be unsound, by comparisons alone (no division;
+    // this runs every step): a density band a little narrower than health()'s, so that
+    // every particle it calls unsound is caught here too.
+    const double lo = 0.7 * rho0 * (1 + 1e-9), hi = 1.3 * rho0 * (1 - 1e-9);
+    const long suspects = reduceOverParticles(
+        &stencil_, int(pa_.size()), 0L,
+        [&](int i) {
+            const double x = pa_.x[i], z = pa_.z[i], rho = pa_.rho[i];
+            const bool plausible = std::isfinite(z) && std::isfinite(pa_.vx[i]) &&
+                                   std::isfinite(pa_.vz[i]) && x >= domainX0_ && x <= domainX1_ &&
+                                   z >= domainZ0_ && rho > lo && rho < hi; // (false for any NaN)
+            return long(pa_.type[i] == 0 && !plausible);
+        },
+        std::plus<long>());
+    if (suspects == 0) return "";
+    // The first unsound fluid particle in memory (the same one whatever the thread count).
+    const long n = long(pa_.size());
+    const long firstBad = reduceOverParticles(
+        &stencil_, int(n), n,
+        [&](int i) {
+            return pa_.type[std::size_t(i)] == 0 && !health(std::size_t(i)).sound() ? long(i) : n;
+        },
+        [](long a, long b) { return std::min(a, b); });
+    if (firstBad < n) {
+        const std::size_t i = std::size_t(firstBad);
+        const auto [finite, inside, ratio] = health(i);
+        std::ostringstream s;
+        if (!finite)
+            s << "non-finite position, velocity or density";
+        else if (!inside)
+            s << "a fluid particle escaped the domain through a wall (walls span x " << domainX0_
+              << " to " << domainX1_ << " m, z from " << domainZ0_ << " m, with a margin of 2 "
+              << "kernel radii)";
+        else
+            s << "density out of the plausible band 0.7-1.3 rho0 (rho/rho0 = " << ratio << ")";
+        s << " at particle id " << pa_.id[i] << ", position (" << pa_.x[i] << ", " << pa_.z[i]
+          << "), velocity (" << pa_.vx[i] << ", " << pa_.vz[i] << ")";
+        return s.str();
+    }
+    return "";
+}
+
+std::string Simulation::describeMostAccelerated() const {
+    std::size_t best = pa_.size();
+    double a2 = -1;
+    for (std::size_t i = 0; i < pa_.size() && i < ax_.size(); ++i)
+        if (pa_.isFluid(i) && ax_[i] * ax_[i] + az_[i] * az_[i] > a2)
+            a2 = ax_[i] * ax_[i] + az_[i] * az_[i], best = i;
+    if (best == pa_.size()) return "no fluid particle";
+    std::ostringstream s;
+    s << "particle id " << pa_.id[best] << " at (" << pa_.x[best] << ", " << pa_.z[best]
+      << ") has acceleration " << std::sqrt(a2) << " m/s2 and speed "
+      << std::hypot(pa_.vx[best], pa_.vz[best]) << " m/s";
+    return s.str();
+}
+
+} // namespace nami
