@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace nami {
@@ -73,6 +74,8 @@ void reorderArrays(const std::vector<Index>& order, PermuteScratch& scratch,
                    const std::vector<std::vector<double>*>& reals, std::vector<int>* ints,
                    std::vector<std::int64_t>* ids) {
     const std::size_t n = order.size();
+    for (const std::vector<double>* v : reals) // (each array's storage takes the next one)
+        if (v->size() < n) throw std::logic_error("reorderArrays: an array shorter than the order");
     scratch.reals.resize(n);
     if (ints) scratch.ints.resize(n);
     if (ids) scratch.ids.resize(n);
