@@ -3,7 +3,8 @@
 # time) and what to try, writes the last good state as a complete time folder, exits 1,
 # and no file it wrote holds a NaN (issue #7). Three ways to go bad on a coarse still tank:
 # a fixed step 10x the stable one (blow-up), a tank without its right wall (water escapes
-# the domain), and a minimum step above the stable one (time-step collapse).
+# the domain), and a minimum step above the stable one (time-step collapse); and a dam break
+# in a tank lower than its run-up (the splash goes over the walls: told so, not "through").
 set -u
 . "$(dirname "$0")/common.sh"
 
@@ -17,15 +18,15 @@ sys.exit(1 if bad else 0)
 PY
 }
 
-attempt() { # name edit expected-fragment
+attempt() { # name edit expected-fragment [tutorial [expected-hint]]
     local dir="$work/$1"
-    coarseCopy stillWater "$dir" 0.05
+    coarseCopy "${4:-stillWater}" "$dir" 0.05
     (cd "$dir" && eval "$2" && particleGen > log.particleGen 2>&1) || { echo "FAIL $1: set-up"; fail=$((fail+1)); return; }
     (cd "$dir" && timeout 120 waveSPH > log 2> err); local rc=$?
     local msg; msg=$(cat "$dir/err")
     [ "$rc" = 1 ] && ok || bad "$1: exit code $rc (want 1)"
     [[ "$msg" == *"$3"* ]] && ok || bad "$1: message lacks '$3': $msg"
-    [[ "$msg" == *"particle id"* && "$msg" == *"Last good state (t = "* && "$msg" == *[Tt]"ry a smaller maxCourant"* ]] \
+    [[ "$msg" == *"particle id"* && "$msg" == *"Last good state (t = "* && "$msg" == *"${5:-ry a smaller maxCourant}"* ]] \
         && ok || bad "$1: message lacks where and what to try: $msg"
     # The last good state: written as a complete time folder, or the start state on disk.
     local good; good=$(sed -n 's/.*Last good state (t = [^ ]* s) written to \([^ ]*\)\/.*/\1/p' "$dir/err")
@@ -42,6 +43,8 @@ attempt() { # name edit expected-fragment
 
 attempt blowUp "sed -i 's/^adjustTimeStep .*/adjustTimeStep no;\ndeltaT 0.01;/' system/controlDict" "unstable at t = "
 attempt escape "sed -i 's/walls   (left right bottom);/walls (left bottom);/' constant/geometryDict" "escaped the domain through a wall"
+attempt overTheTop "sed -i 's/max     (5 3);/max     (3 2);/; s/^endTime .*/endTime 3;/' constant/geometryDict system/controlDict" \
+    "escaped the domain over the top of the walls" damBreak "Raise the walls"
 attempt collapse "sed -i 's/^maxCourant .*/maxCourant 0.2;\nminDeltaT 0.01;/' system/controlDict" "the time step collapsed"
 
 finish

@@ -33,11 +33,14 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     skin_ = 0.1 * kernelRadius(kernel_);
     // A fluid particle this far outside every wall particle has gone through a wall.
     const double margin = 2 * kernelRadius(kernel_);
-    double x0 = 1e300, x1 = -1e300, z0 = 1e300;
+    double x0 = 1e300, x1 = -1e300, z0 = 1e300, z1 = -1e300;
     for (std::size_t i = 0; i < n; ++i)
         if (!pa_.isFluid(i))
-            x0 = std::min(x0, pa_.x[i]), x1 = std::max(x1, pa_.x[i]), z0 = std::min(z0, pa_.z[i]);
-    if (x1 >= x0) domainX0_ = x0 - margin, domainX1_ = x1 + margin, domainZ0_ = z0 - margin;
+            x0 = std::min(x0, pa_.x[i]), x1 = std::max(x1, pa_.x[i]), z0 = std::min(z0, pa_.z[i]),
+            z1 = std::max(z1, pa_.z[i]);
+    if (x1 >= x0)
+        domainX0_ = x0 - margin, domainX1_ = x1 + margin, domainZ0_ = z0 - margin, wallsX0_ = x0,
+        wallsX1_ = x1, wallTop_ = z1;
     refreshNeighbours();   // sorted as a restart from this state sorts it
     interact(true, false);   // accelerations of the initial state, for the first time step
 }

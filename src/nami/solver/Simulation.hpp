@@ -128,10 +128,11 @@ public:
 
     // "" when the state is sound; otherwise what is wrong, where (id, position): a
     // non-finite value, a density outside 0.7-1.3 rho0, or a fluid particle outside the
-    // walls' bounding box (it has gone through a wall).
+    // walls' bounding box (it has gone through a wall, or over their top).
     std::string checkState() const;
 
 private:
+    bool wentOverTheWalls(std::size_t i) const; // (for checkState's message)
     SimulationSettings settings_;
     Kernel kernel_;
     InteractionParams prm_;
@@ -161,6 +162,7 @@ private:
     double maxAcc_ = 0;
     long wallContacts_ = 0;
     double domainX0_ = -1e300, domainX1_ = 1e300, domainZ0_ = -1e300; // walls' box + margin
+    double wallsX0_ = -1e300, wallsX1_ = 1e300, wallTop_ = 1e300;     // the wall particles' extent
     double time_ = 0;
     std::shared_ptr<const PaddleMotion> paddle_;
     std::vector<int> paddleIndex_;     // the paddle's particles in memory, and

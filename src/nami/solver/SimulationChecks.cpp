@@ -53,6 +53,10 @@ std::string Simulation::checkState() const {
         std::ostringstream s;
         if (!finite)
             s << "non-finite position, velocity or density";
+        else if (!inside && wentOverTheWalls(i)) // (a splash thrown higher than the walls)
+            s << "a fluid particle escaped the domain over the top of the walls (their highest "
+              << "particle at z = " << wallTop_ << " m; the domain spans x " << domainX0_ << " to "
+              << domainX1_ << " m, the walls with a margin of 2 kernel radii)";
         else if (!inside)
             s << "a fluid particle escaped the domain through a wall (walls span x " << domainX0_
               << " to " << domainX1_ << " m, z from " << domainZ0_ << " m, with a margin of 2 "
@@ -64,6 +68,18 @@ std::string Simulation::checkState() const {
         return s.str();
     }
     return "";
+}
+
+// Whether fluid particle i, out of the domain sideways, left it over the top of the walls:
+// beyond them only gravity acts on it, so its flight traced back to the wall particles' outer
+// line says at what height it crossed that line.
+bool Simulation::wentOverTheWalls(std::size_t i) const {
+    const double x = pa_.x[i], z = pa_.z[i], u = pa_.vx[i], w = pa_.vz[i];
+    const double beyond = x > wallsX1_ ? x - wallsX1_ : x < wallsX0_ ? wallsX0_ - x : 0;
+    if (!(beyond > 0) || !(std::abs(u) > 0)) return z > wallTop_;
+    const double tau = beyond / std::abs(u); // since it crossed the line
+    const double gz = settings_.g.z;
+    return z - w * tau + 0.5 * gz * tau * tau > wallTop_; // z(t - tau) = z - w tau + g tau^2/2
 }
 
 std::string Simulation::describeMostAccelerated() const {

@@ -494,7 +494,11 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
         }
         const std::string bad = sim.checkState();
         if (!bad.empty())
-            failUnstable(bad, bad.find("escaped") != std::string::npos
+            failUnstable(bad, bad.find("over the top of the walls") != std::string::npos
+                                  ? "Raise the walls (the tank's max in constant/geometryDict) "
+                                    "above the splash, or collect the water that goes over "
+                                    "them with an overtopping function object."
+                              : bad.find("escaped") != std::string::npos
                                   ? "Look for a gap in the walls of constant/geometryDict (an "
                                     "open end needs an overtopping function object to collect "
                                     "the water); if it was pushed through one, try " +
