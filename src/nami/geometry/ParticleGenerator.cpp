@@ -28,13 +28,37 @@ Polygon readRegionPolygon(const Dictionary& d) {
     return p;
 }
 
-int latticeCount(const Dictionary& tank, double length, double dx, const std::string& key) {
+bool wholeSpacings(double length, double dx) {
     const double n = length / dx;
-    if (std::fabs(n - std::round(n)) > 1e-6 * std::max(1.0, n))
-        tank.fail(key,
-                  "gives a tank side of " + std::to_string(length) +
-                      " m, not a whole number of particle spacings dx = " + std::to_string(dx));
-    return int(std::lround(n));
+    return std::fabs(n - std::round(n)) <= 1e-6 * std::max(1.0, n);
+}
+
+// A tank side that is not a whole number of spacings: the message says what would fit, the
+// spacing nearest dx (within 20 %) that divides both sides, or else the sides nearest this one.
+[[noreturn]] void failLattice(const Dictionary& tank, double length, double dx, Vec2 sides) {
+    double best = 0;
+    const long n0 = std::lround(sides.x / dx);
+    for (long k = 0; k <= n0 / 5 + 1; ++k)
+        for (const long n : {n0 - k, n0 + k}) {
+            const double candidate = n > 0 ? sides.x / double(n) : 0;
+            if (candidate > 0 && std::fabs(candidate - dx) <= 0.2 * dx &&
+                wholeSpacings(sides.z, candidate) &&
+                (best == 0 || std::fabs(candidate - dx) < std::fabs(best - dx)))
+                best = candidate;
+        }
+    const double below = std::floor(length / dx) * dx, above = std::ceil(length / dx) * dx;
+    char fit[200];
+    if (best > 0)
+        std::snprintf(fit, sizeof fit, "dx = %.9g m fits both sides (%ld x %ld)", best,
+                      std::lround(sides.x / best), std::lround(sides.z / best));
+    else
+        std::snprintf(fit, sizeof fit, "no dx within 20 %% fits both sides");
+    char msg[400];
+    std::snprintf(msg, sizeof msg,
+                  "gives a tank side of %.9g m, %.6g particle spacings dx = %.9g m: it must be a "
+                  "whole number (%s; or make this side %.9g or %.9g m)",
+                  length, length / dx, dx, fit, below, above);
+    tank.fail("max", msg);
 }
 
 } // namespace
@@ -57,8 +81,10 @@ GeneratedCase generateParticles(const Dictionary& g, const Dictionary& fluidProp
     tank.checkKeywords({"min", "max", "walls", "paddleTravel"});
     const Vec2 lo = tank.get<Vec2>("min"), hi = tank.get<Vec2>("max");
     if (hi.x <= lo.x || hi.z <= lo.z) tank.fail("max", "must be above and right of min");
-    const int nx = latticeCount(tank, hi.x - lo.x, dx, "max");
-    const int nz = latticeCount(tank, hi.z - lo.z, dx, "max");
+    const Vec2 sides{hi.x - lo.x, hi.z - lo.z};
+    for (const double side : {sides.x, sides.z})
+        if (!wholeSpacings(side, dx)) failLattice(tank, side, dx, sides);
+    const int nx = int(std::lround(sides.x / dx)), nz = int(std::lround(sides.z / dx));
     std::map<std::string, bool> walls = {
         {"left", false}, {"right", false}, {"bottom", false}, {"top", false}, {"paddle", false}};
     for (const auto& w :
