@@ -17,10 +17,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-SCHEMES = ["paper", "paperDiffusion", "paperDeltaSPH", "paperViscous", "standard"]
+SCHEMES = ["paper", "paperDiffusion", "paperDeltaSPH", "paperViscous", "paperImpact", "standard"]
 STYLE = {"paper": ("tab:blue", "o"), "paperDiffusion": ("tab:green", "s"),
          "paperDeltaSPH": ("tab:olive", "v"),
-         "paperViscous": ("tab:purple", "D"), "standard": ("tab:red", "^")}
+         "paperViscous": ("tab:purple", "D"), "paperImpact": ("tab:brown", "P"), "standard": ("tab:red", "^")}
 # Per case: (metric, label, how it is read as an error: abs or as is), in table order.
 CASES = {
     "damBreak": ("Dam break (1 m x 2 m column, 5 m tank, 0.8 s) against Martin & Moyce (1952)",

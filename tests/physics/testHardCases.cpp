@@ -2,8 +2,8 @@
 // through a wall, an exact particle ledger, a bounded energy budget and a pressure field
 // free of checkerboard noise (RMS of the noise measure below rho0 g dx, the pressure step
 // between two rows of particles at rest: see measurement/PressureNoise.hpp). The cases
-// use the stabilised paper scheme (density diffusion delta 0.1, and for the violent impact
-// artificial viscosity alpha 0.05), as the breaking tutorials do; the pure scheme's
+// use the stabilised paper scheme (density diffusion delta 0.1; for the violent impact
+// delta 0.5 and artificial viscosity alpha 0.05), as the tutorials do; the pure scheme's
 // behaviour on the dam break is printed beside it.
 #include "HardCaseChecks.hpp"
 
@@ -42,13 +42,14 @@ void expectSound(const test::HardCaseCheck& c, double endTime) {
 // The violent dam break of Colagrossi & Landrini (2003): a column H = 0.6 m high, 2H wide,
 // in a 5.33 H tank: the surge hits the far wall, runs up it, overturns and plunges back,
 // to t sqrt(g/H) = 8, at H / dx = 15, 30, 60 (tutorials/damBreakImpact: density diffusion
-// and artificial viscosity alpha 0.05, without which a splash particle gets through the far
-// wall's 4 layers at H / 30). Asserted: it runs to its end at every resolution, nothing
+// delta 0.5 and artificial viscosity alpha 0.05, without which a splash particle gets through the
+// far wall's 4 layers at H / 30). Asserted: it runs to its end at every resolution, nothing
 // non-finite, no particle through a wall, the ledger exact; energy: the column can give up
 // at most its potential energy above the flat final state (0.225 m deep), 1,325 J/m: the
 // run must not gain more than 1 % of that, must lose some, and must lose less as dx halves
 // (numerical dissipation converging). Printed, NOT asserted, because it does not hold yet
-// (issue #8 stays open): the pressure noise below rho0 g dx (the impacts' is 3-10 rho0 g dx).
+// (issue #8 stays open): the pressure noise below rho0 g dx (the impacts' worst snapshots read
+// 1.6-1.8 rho0 g dx with delta 0.5, 5-8 with 0.1).
 TEST(HardCases, DamBreakImpactAndOverturningAtThreeResolutions) {
     const double available = 1000 * 9.81 * (1.2 * 0.6 * 0.3 - 3.2 * 0.225 * 0.225 / 2);
     double previousEnd = 0;
