@@ -43,6 +43,20 @@ grep -q '^Ledger: 200 fluid particles at the start = 199 in the domain + 0 overt
     && ok || bad "dropOn: ledger: $(grep '^Ledger' "$work/dropOn/log")"
 grep -q '^Stray splash: 1 fluid particles removed' "$work/dropOn/log" && ok || bad "dropOn: no summary line"
 
+# Splash thrown over the walls (a dam break in a tank lower than its run-up, dx 0.05),
+# option on: taken out as it passes beyond the walls above their top, logged, booked; the
+# run ends (without the option it stops: cli.instabilityStops, overTheTop).
+over="$work/overWalls"
+coarseCopy damBreak "$over" 0.05
+sed -i 's/max     (5 3);/max     (3 2);/' "$over/constant/geometryDict"
+sed -i 's/^endTime .*/endTime 3;\nremoveStraySplash yes;/' "$over/system/controlDict"
+(cd "$over" && particleGen > log.particleGen 2>&1 && timeout 300 waveSPH -quiet > log 2> err); rc=$?
+[ "$rc" = 0 ] && ok || bad "overWalls: exit code $rc (want 0): $(cat "$over/err")"
+n=$(grep -c '^Removed a stray splash particle at t = .*thrown over the walls' "$over/log")
+[ "$n" -ge 1 ] && ok || bad "overWalls: no removal line for splash over the walls"
+grep -q "^Ledger: 800 fluid particles at the start = $((800 - n)) in the domain + 0 overtopped + $n removed otherwise" "$over/log" \
+    && ok || bad "overWalls: ledger ($n removed): $(grep '^Ledger' "$over/log")"
+
 # The same drop, option off: the run stops, naming the option.
 prepare dropOff air no && (cd "$work/dropOff" && timeout 120 waveSPH > log 2> err); rc=$?
 [ "$rc" = 1 ] && ok || bad "dropOff: exit code $rc (want 1)"

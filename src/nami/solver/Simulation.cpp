@@ -169,18 +169,37 @@ std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) c
     lines.clear();
     const double rho0 = settings_.eos.rho0;
     std::vector<char> marks(pa_.size(), notRemoved);
+    // Splash over the walls: beyond the wall particles' outer line above their top (nothing
+    // of the model is there to carry it), or out of the domain having gone over (its flight
+    // traced back: wentOverTheWalls); one out through a wall is left for checkState.
+    auto overTheWalls = [&](std::size_t i) {
+        const double x = pa_.x[i];
+        return ((x < wallsX0_ || x > wallsX1_) && pa_.z[i] > wallTop_) ||
+               ((x < domainX0_ || x > domainX1_) && wentOverTheWalls(i));
+    };
     // First whether there is any, in parallel: this runs every step.
     const long suspects = reduceOverParticles(
         &stencil_, int(pa_.size()), 0L,
         [&](int i) {
             const double ratio = pa_.rho[std::size_t(i)] / rho0;
-            return long(pa_.isFluid(std::size_t(i)) && std::isfinite(ratio) &&
-                        !(ratio > 0.7 && ratio < 1.3));
+            return long(pa_.isFluid(std::size_t(i)) &&
+                        ((std::isfinite(ratio) && !(ratio > 0.7 && ratio < 1.3)) ||
+                         overTheWalls(std::size_t(i))));
         },
         std::plus<long>());
     if (suspects == 0) return marks;
     for (std::size_t i = 0; i < pa_.size(); ++i) {
         const double ratio = pa_.rho[i] / rho0;
+        if (pa_.isFluid(i) && overTheWalls(i)) {
+            std::ostringstream s;
+            s << "id " << pa_.id[i] << " at (" << pa_.x[i] << ", " << pa_.z[i] << ") m, velocity ("
+              << pa_.vx[i] << ", " << pa_.vz[i]
+              << ") m/s, thrown over the walls (their highest particle at z = " << wallTop_
+              << " m)";
+            lines.push_back(s.str());
+            marks[i] = strayRemoval;
+            continue;
+        }
         if (!pa_.isFluid(i) || (ratio > 0.7 && ratio < 1.3) || !std::isfinite(ratio)) continue;
         if (!listValid_ || listReleased_) continue; // no stencil to judge by: checkState decides
         // The water around it, over its cell stencil (candidates beyond the kernel's
@@ -220,7 +239,7 @@ Simulation::Ledger Simulation::ledger() const {
         std::plus<long>());
     l.inDomain = std::size_t(fluid);
     l.overtopped = overtopped_;
-    l.removedOther = removedStray_; // stray splash; a particle leaving the domain stops the run
+    l.removedOther = removedStray_; // stray splash (and splash thrown over the walls)
     return l;
 }
 

@@ -576,7 +576,7 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
                     c->volume(), c->displacement(t), c->target());
     if (ctl.removeStraySplash)
         std::printf("Stray splash: %zu fluid particles removed (density out of 0.7-1.3 rho0 with "
-                    "a fluid kernel sum below %g; removeStraySplash)\n",
+                    "a fluid kernel sum below %g, or thrown over the walls; removeStraySplash)\n",
                     ledger.removedOther, Simulation::strayFluidSupport);
     if (sim.settings().scheme.contactRadius > 0)
         std::printf("Wall contact: %ld fluid particle-evaluations pushed off a wall particle "
