@@ -165,69 +165,6 @@ void Simulation::compact(const std::vector<std::size_t>& keep) {
     listValid_ = false;
 }
 
-std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) const {
-    lines.clear();
-    const double rho0 = settings_.eos.rho0;
-    std::vector<char> marks(pa_.size(), notRemoved);
-    // Splash over the walls: beyond the wall particles' outer line above their top (nothing
-    // of the model is there to carry it), or out of the domain having gone over (its flight
-    // traced back: wentOverTheWalls); one out through a wall is left for checkState.
-    auto overTheWalls = [&](std::size_t i) {
-        const double x = pa_.x[i];
-        return ((x < wallsX0_ || x > wallsX1_) && pa_.z[i] > wallTop_) ||
-               ((x < domainX0_ || x > domainX1_) && wentOverTheWalls(i));
-    };
-    // First whether there is any, in parallel: this runs every step.
-    const long suspects = reduceOverParticles(
-        &stencil_, int(pa_.size()), 0L,
-        [&](int i) {
-            const double ratio = pa_.rho[std::size_t(i)] / rho0;
-            return long(pa_.isFluid(std::size_t(i)) &&
-                        ((std::isfinite(ratio) && !(ratio > 0.7 && ratio < 1.3)) ||
-                         overTheWalls(std::size_t(i))));
-        },
-        std::plus<long>());
-    if (suspects == 0) return marks;
-    for (std::size_t i = 0; i < pa_.size(); ++i) {
-        const double ratio = pa_.rho[i] / rho0;
-        if (pa_.isFluid(i) && overTheWalls(i)) {
-            std::ostringstream s;
-            s << "id " << pa_.id[i] << " at (" << pa_.x[i] << ", " << pa_.z[i] << ") m, velocity ("
-              << pa_.vx[i] << ", " << pa_.vz[i]
-              << ") m/s, thrown over the walls (their highest particle at z = " << wallTop_
-              << " m)";
-            lines.push_back(s.str());
-            marks[i] = strayRemoval;
-            continue;
-        }
-        if (!pa_.isFluid(i) || (ratio > 0.7 && ratio < 1.3) || !std::isfinite(ratio)) continue;
-        if (!listValid_ || listReleased_) continue; // no stencil to judge by: checkState decides
-        // The water around it, over its cell stencil (candidates beyond the kernel's
-        // radius read W = 0).
-        double support = 0;
-        std::visit(
-            [&](const auto& kernel) {
-                support = pa_.m[i] / pa_.rho[i] * kernel.W(0);
-                const CellStencil::Runs& runs = stencil_.runs(i);
-                for (int r = 0; r < runs.count; ++r)
-                    for (int b = runs.first[r]; b < runs.last[r]; ++b)
-                        if (std::size_t(b) != i && pa_.isFluid(std::size_t(b)))
-                            support +=
-                                pa_.m[b] / pa_.rho[b] *
-                                kernel.W(std::hypot(pa_.x[i] - pa_.x[b], pa_.z[i] - pa_.z[b]));
-            },
-            kernel_);
-        if (support >= strayFluidSupport) continue;
-        std::ostringstream s;
-        s << "id " << pa_.id[i] << " at (" << pa_.x[i] << ", " << pa_.z[i] << ") m, velocity ("
-          << pa_.vx[i] << ", " << pa_.vz[i] << ") m/s, rho/rho0 " << ratio
-          << ", fluid kernel sum " << support;
-        lines.push_back(s.str());
-        marks[i] = strayRemoval;
-    }
-    return marks;
-}
-
 Simulation::Ledger Simulation::ledger() const {
     Ledger l;
     l.initial = initialFluid_;
