@@ -87,8 +87,9 @@ public:
     // it (the fluid's kernel sum, sum_b V_b W_ab with itself, below strayFluidSupport; ~1
     // inside the water, 0.4-0.5 for a film's or a jet's particle); one line per marked
     // particle, in index order, in 'lines' (id, position, velocity, density, support) for
-    // the log. A particle with water all round it is left for checkState. So is one out of
-    // the domain sideways, unless it went over the walls' top (wentOverTheWalls): marked too.
+    // the log. A particle with water all round it is left for checkState, as is one gone out
+    // through a wall; splash thrown over the walls (beyond the outermost wall particles above
+    // the highest, or out of the domain with its flight traced back over them) is marked.
     static constexpr double strayFluidSupport = 0.75;
     std::vector<char> findStraySplash(std::vector<std::string>& lines) const;
     // Takes out the particles marked strayRemoval (booked 'removed otherwise') and
