@@ -17,9 +17,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-SCHEMES = ["paper", "paperDiffusion", "paperDeltaSPH", "paperViscous", "paperImpact", "standard"]
+SCHEMES = ["paper", "paperDiffusion", "paperDeltaSPH", "paperStrongDiffusion", "paperViscous", "paperImpact", "standard"]
 STYLE = {"paper": ("tab:blue", "o"), "paperDiffusion": ("tab:green", "s"),
-         "paperDeltaSPH": ("tab:olive", "v"),
+         "paperDeltaSPH": ("tab:olive", "v"), "paperStrongDiffusion": ("tab:cyan", "X"),
          "paperViscous": ("tab:purple", "D"), "paperImpact": ("tab:brown", "P"), "standard": ("tab:red", "^")}
 # Per case: (metric, label, how it is read as an error: abs or as is), in table order.
 CASES = {
