@@ -128,10 +128,20 @@ public:
     double maxSpeed() const;
     EnergyBudget energy() const;
 
-    // "" when the state is sound; otherwise what is wrong, where (id, position): a
-    // non-finite value, a density outside 0.7-1.3 rho0, or a fluid particle outside the
-    // walls' bounding box (it has gone through a wall, or over their top).
-    std::string checkState() const;
+    // What checkState found: nothing (message ""), or the first unsound fluid particle's
+    // problem and a message saying what is wrong, where (id, position).
+    struct StateCheck {
+        enum class Problem {
+            None,
+            NonFinite,       // a non-finite position, velocity or density
+            OverTheWalls,    // out of the walls' bounding box, having gone over their top
+            ThroughAWall,    // out of the walls' bounding box otherwise
+            DensityOutOfBand // rho outside 0.7-1.3 rho0
+        } problem = Problem::None;
+        std::string message;
+        bool sound() const { return problem == Problem::None; }
+    };
+    StateCheck checkState() const;
 
 private:
     bool wentOverTheWalls(std::size_t i) const; // (checkState's message, findStraySplash)

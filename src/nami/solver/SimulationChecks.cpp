@@ -11,7 +11,7 @@
 
 namespace nami {
 
-std::string Simulation::checkState() const {
+Simulation::StateCheck Simulation::checkState() const {
     const double rho0 = settings_.eos.rho0;
     struct Health {
         bool finite, inside;
@@ -39,7 +39,7 @@ std::string Simulation::checkState() const {
             return long(pa_.type[i] == 0 && !plausible);
         },
         std::plus<long>());
-    if (suspects == 0) return "";
+    if (suspects == 0) return {};
     // The first unsound fluid particle in memory (the same one whatever the thread count).
     const long n = long(pa_.size());
     const long firstBad = reduceOverParticles(
@@ -51,24 +51,31 @@ std::string Simulation::checkState() const {
     if (firstBad < n) {
         const std::size_t i = std::size_t(firstBad);
         const auto [finite, inside, ratio] = health(i);
+        using Problem = StateCheck::Problem;
         std::ostringstream s;
-        if (!finite)
+        Problem problem;
+        if (!finite) {
+            problem = Problem::NonFinite;
             s << "non-finite position, velocity or density";
-        else if (!inside && wentOverTheWalls(i)) // (a splash thrown higher than the walls)
+        } else if (!inside && wentOverTheWalls(i)) { // (a splash thrown higher than the walls)
+            problem = Problem::OverTheWalls;
             s << "a fluid particle escaped the domain over the top of the walls (their highest "
               << "particle at z = " << wallTop_ << " m; the domain spans x " << domainX0_ << " to "
               << domainX1_ << " m, the walls with a margin of 2 kernel radii)";
-        else if (!inside)
+        } else if (!inside) {
+            problem = Problem::ThroughAWall;
             s << "a fluid particle escaped the domain through a wall (walls span x " << domainX0_
               << " to " << domainX1_ << " m, z from " << domainZ0_ << " m, with a margin of 2 "
               << "kernel radii)";
-        else
+        } else {
+            problem = Problem::DensityOutOfBand;
             s << "density out of the plausible band 0.7-1.3 rho0 (rho/rho0 = " << ratio << ")";
+        }
         s << " at particle id " << pa_.id[i] << ", position (" << pa_.x[i] << ", " << pa_.z[i]
           << "), velocity (" << pa_.vx[i] << ", " << pa_.vz[i] << ")";
-        return s.str();
+        return {problem, s.str()};
     }
-    return "";
+    return {};
 }
 
 std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) const {
@@ -78,6 +85,12 @@ std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) c
     // Splash over the walls: beyond the wall particles' outer line above their top (nothing
     // of the model is there to carry it), or out of the domain having gone over (its flight
     // traced back: wentOverTheWalls); one out through a wall is left for checkState.
+    auto where = [&](std::size_t i) {
+        std::ostringstream s;
+        s << "id " << pa_.id[i] << " at (" << pa_.x[i] << ", " << pa_.z[i] << ") m, velocity ("
+          << pa_.vx[i] << ", " << pa_.vz[i] << ") m/s, ";
+        return s.str();
+    };
     auto overTheWalls = [&](std::size_t i) {
         const double x = pa_.x[i];
         return ((x < wallsX0_ || x > wallsX1_) && pa_.z[i] > wallTop_) ||
@@ -98,9 +111,7 @@ std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) c
         const double ratio = pa_.rho[i] / rho0;
         if (pa_.isFluid(i) && overTheWalls(i)) {
             std::ostringstream s;
-            s << "id " << pa_.id[i] << " at (" << pa_.x[i] << ", " << pa_.z[i] << ") m, velocity ("
-              << pa_.vx[i] << ", " << pa_.vz[i]
-              << ") m/s, thrown over the walls (their highest particle at z = " << wallTop_
+            s << where(i) << "thrown over the walls (their highest particle at z = " << wallTop_
               << " m)";
             lines.push_back(s.str());
             marks[i] = strayRemoval;
@@ -125,9 +136,7 @@ std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) c
             kernel_);
         if (support >= strayFluidSupport) continue;
         std::ostringstream s;
-        s << "id " << pa_.id[i] << " at (" << pa_.x[i] << ", " << pa_.z[i] << ") m, velocity ("
-          << pa_.vx[i] << ", " << pa_.vz[i] << ") m/s, rho/rho0 " << ratio << ", fluid kernel sum "
-          << support;
+        s << where(i) << "rho/rho0 " << ratio << ", fluid kernel sum " << support;
         lines.push_back(s.str());
         marks[i] = strayRemoval;
     }

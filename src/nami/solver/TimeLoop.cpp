@@ -492,23 +492,34 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
                                  std::to_string(allowed) + ", 0.1 % of the water; removeStraySplash)",
                              "Try " + stabilise + ".");
         }
-        const std::string bad = sim.checkState();
-        if (!bad.empty())
-            failUnstable(bad, bad.find("over the top of the walls") != std::string::npos
-                                  ? "Raise the walls (the tank's max in constant/geometryDict) "
-                                    "above the splash, or collect the water that goes over "
-                                    "them with an overtopping function object."
-                              : bad.find("escaped") != std::string::npos
-                                  ? "Look for a gap in the walls of constant/geometryDict (an "
-                                    "open end needs an overtopping function object to collect "
-                                    "the water); if it was pushed through one, try " +
-                                        stabilise + "."
-                                  : "Try " + stabilise +
-                                        (bad.find("plausible band") != std::string::npos &&
-                                                 !ctl.removeStraySplash
-                                             ? " (a splash or film particle alone: "
-                                               "removeStraySplash yes; in system/controlDict)."
-                                             : "."));
+        const Simulation::StateCheck check = sim.checkState();
+        if (!check.sound()) {
+            using Problem = Simulation::StateCheck::Problem;
+            std::string hint;
+            switch (check.problem) {
+            case Problem::OverTheWalls:
+                hint = "Raise the walls (the tank's max in constant/geometryDict) above the "
+                       "splash, or collect the water that goes over them with an overtopping "
+                       "function object.";
+                break;
+            case Problem::ThroughAWall:
+                hint = "Look for a gap in the walls of constant/geometryDict (an open end needs an "
+                       "overtopping function object to collect the water); if it was pushed "
+                       "through one, try " +
+                       stabilise + ".";
+                break;
+            case Problem::DensityOutOfBand:
+                hint = "Try " + stabilise +
+                       (ctl.removeStraySplash ? "."
+                                              : " (a splash or film particle alone: "
+                                                "removeStraySplash yes; in "
+                                                "system/controlDict).");
+                break;
+            default:
+                hint = "Try " + stabilise + ".";
+            }
+            failUnstable(check.message, hint);
+        }
         for (std::size_t k = 0; k < functions.size(); ++k)
             if (foSchedule[k].due(t)) {
                 functions[k]->execute(sim, t);
