@@ -2,9 +2,10 @@
 // through a wall, an exact particle ledger, a bounded energy budget and a pressure field
 // free of checkerboard noise (RMS of the noise measure below rho0 g dx, the pressure step
 // between two rows of particles at rest: see measurement/PressureNoise.hpp). The cases
-// use the stabilised paper scheme (density diffusion delta 0.1; for the violent impact
-// delta 0.5 and artificial viscosity alpha 0.05), as the tutorials do; the pure scheme's
-// behaviour on the dam break is printed beside it.
+// use the stabilised paper scheme as the tutorials do (density diffusion delta 0.1; 0.5 on
+// the plunging breaker and the flare seawall; for the violent impact delta 0.5 and
+// artificial viscosity alpha 0.05); the pure scheme's behaviour on the dam break is
+// printed beside it.
 #include "HardCaseChecks.hpp"
 
 #include "nami/measurement/WaveStatistics.hpp"
