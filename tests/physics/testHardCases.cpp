@@ -2,10 +2,10 @@
 // through a wall, an exact particle ledger, a bounded energy budget and a pressure field
 // free of checkerboard noise (RMS of the noise measure below rho0 g dx, the pressure step
 // between two rows of particles at rest: see measurement/PressureNoise.hpp). The cases
-// use the stabilised paper scheme as the tutorials do (density diffusion delta 0.1; 0.5 on
-// the plunging breaker and the flare seawall; for the violent impact delta 0.5 and
-// artificial viscosity alpha 0.05); the pure scheme's behaviour on the dam break is
-// printed beside it.
+// use the stabilised paper scheme as the tutorials do (density diffusion delta 0.1 on still
+// water; 0.5 on the plunging breaker, the flare seawall and the mound; for the violent impact
+// delta 0.5 and artificial viscosity alpha 0.05); the pure scheme's behaviour on the dam
+// break is printed beside it.
 #include "HardCaseChecks.hpp"
 
 #include "nami/measurement/WaveStatistics.hpp"
@@ -205,14 +205,14 @@ TEST(HardCases, GreenWaterOnTheFlareFaceTurnsBack) {
 // coefficient Kt = H(behind) / H(in front) below 0.8, the upper limit of d'Angremond, van
 // der Meer & de Jong (1996) for impermeable structures. Their formula for smooth
 // impermeable submerged structures, Kt = -0.4 Rc/Hi + 0.80 (B/Hi)^-0.31 (1 - exp(-0.5 xi)),
-// is printed beside the measured Kt, as is the pressure-noise verdict (the breaking on the
-// crest reaches about rho0 g dx: not asserted, see the dam break above).
+// is printed beside the measured Kt. And the pressure field free of checkerboard noise (with
+// the tutorial's delta 0.5, since 2026-12-21; with 0.1 the breaking on the crest read 0.6-1.1
+// rho0 g dx at its worst: not asserted then).
 TEST(HardCases, HighWaveOverAShallowMoundBreaksAndIsTransmitted) {
     const std::string dir = test::runTutorial("submergedMound", "hard_submergedMound", {});
     const test::HardCaseCheck c = test::inspectRun(dir);
     test::printCheck("submergedMound dx 0.025", c);
-    expectRanSound(c, 14);
-    expectWallsTight(c);
+    expectSound(c, 14);
     const std::string table = dir + "/postProcessing/gauges/0/surfaceElevation.dat";
     auto height = [&](int gauge) {
         const Series s = test::column(table, gauge);
@@ -224,9 +224,8 @@ TEST(HardCases, HighWaveOverAShallowMoundBreaksAndIsTransmitted) {
     const double formula =
         -0.4 * Rc / H1 + 0.80 * std::pow(B / H1, -0.31) * (1 - std::exp(-0.5 * xi));
     std::printf("submergedMound: mean heights (8-14 s) in front %.3f m, on the crest %.3f m, "
-                "behind %.3f m; Kt = %.2f (d'Angremond et al. with Hi = %.3f m: %.2f); pressure "
-                "noise %s rho0 g dx\n",
-                H1, H2, H3, H3 / H1, H1, formula, c.worstNoise < c.rho0gdx ? "below" : "ABOVE");
+                "behind %.3f m; Kt = %.2f (d'Angremond et al. with Hi = %.3f m: %.2f)\n",
+                H1, H2, H3, H3 / H1, H1, formula);
     EXPECT_LT(H3 / H1, 0.8) << "the mound took no energy out of the waves";
 }
 
