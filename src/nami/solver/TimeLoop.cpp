@@ -13,6 +13,7 @@
 #include "nami/solver/FunctionObject.hpp"
 #include "nami/solver/RestartState.hpp"
 #include "nami/solver/StopRequests.hpp"
+#include "nami/solver/WaveBoundarySetup.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -99,82 +100,30 @@ std::string nowString() {
     return buf;
 }
 
-// constant/waveProperties (optional): the piston wavemaker and the absorbing zone.
-// Returns the header lines describing them.
-std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, double depth,
-                                const ControlSettings& ctl, const Particles* reference,
-                                const RestartState* saved, double rho0) {
-    const std::string rel = "constant/waveProperties";
-    if (!std::filesystem::exists(caseDir + "/" + rel)) return "";
-    auto dict = readDictionary(caseDir + "/" + rel, rel);
-    dict->checkKeywords({"wavemaker", "absorption"});
-    std::string text;
-    if (const Dictionary* wm = dict->findDict("wavemaker")) {
-        const Particles& pa = sim.particles();
-        if (pa.count(ParticleType::Paddle) == 0)
-            dict->fail("wavemaker", "needs paddle particles: put 'paddle' in the tank walls of "
-                                    "constant/geometryDict and run particleGen again");
-        std::shared_ptr<const PaddleMotion> motion = readPaddleMotion(*wm, depth, caseDir);
-        // The paddle may move back only as far as the bed behind it supports the water.
-        double face = -1e300, bedStart = 1e300;
-        for (std::size_t i = 0; i < pa.size(); ++i) {
-            if (pa.type[i] == int(ParticleType::Paddle)) face = std::max(face, pa.x[i]);
-            if (!pa.isFluid(i)) bedStart = std::min(bedStart, pa.x[i]);
-        }
-        double lo, hi;
-        motion->range(ctl.startTime, ctl.endTime, lo, hi);
-        const double room =
-            face - motion->displacement(sim.time()) - kernelRadius(sim.kernel()) - bedStart;
-        if (-lo > room)
-            wm->fail("type", "moves the paddle back " + std::to_string(-lo) +
-                                 " m, but the bed behind it "
-                                 "supports only " +
-                                 std::to_string(std::max(room, 0.0)) +
-                                 " m: raise paddleTravel in the tank of constant/geometryDict");
-        std::unique_ptr<ActiveAbsorption> absorber;
-        ActiveAbsorptionSettings as;
-        as.depth = wm->getPositiveOrDefault("depth", depth);
-        as.g = -sim.settings().g.z;
-        const Particles& still = reference ? *reference : pa;
-        as.stillWaterLevel = waterSurfaceLevel(still, sim.settings().dx);
-        const double dx = sim.settings().dx;
-        // Restart state: one sub-dictionary each (a flat 'wavemaker' is the absorber's alone,
-        // as files written before the volume compensation existed hold it).
-        const Dictionary* state = saved ? saved->wavemakerState() : nullptr;
-        const Dictionary* absorberState = state ? state->findDict("activeAbsorption") : nullptr;
-        if (state && !absorberState && !state->findDict("volumeCompensation") &&
-            !state->entries().empty())
-            absorberState = state;
-        if (readActiveAbsorption(*wm, kernelRadius(sim.kernel()) + 0.5 * dx, motion->period(),
-                                 motion->periodic(), as)) {
-            absorber = std::make_unique<ActiveAbsorption>(as, sim.kernel(), rho0, dx);
-            if (absorberState) absorber->restoreState(*absorberState);
-            text += "Absorption: " + absorber->describe() + "\n";
-        }
-        std::unique_ptr<VolumeCompensation> compensation;
-        VolumeCompensationSettings vs;
-        vs.depth = as.depth;
-        if (readVolumeCompensation(*wm, motion->period(), vs)) {
-            compensation = std::make_unique<VolumeCompensation>(vs);
-            if (const Dictionary* st = state ? state->findDict("volumeCompensation") : nullptr)
-                compensation->restoreState(*st);
-            text += "Volume    : " + compensation->describe() + "\n";
-        }
-        sim.setPaddle(motion, reference, ctl.startTime, std::move(absorber), std::move(compensation));
-        text = "Wavemaker : " + motion->describe() + "\n" + text;
-    } else if (dict->found("wavemaker")) {
-        dict->fail("wavemaker", "expects a sub-dictionary { type regular|timeSeries; ... }");
+// What to try when checkState finds the state unsound ('stabilise': the scheme options
+// that would steady this case).
+std::string unsoundStateHint(Simulation::StateCheck::Problem problem, const std::string& stabilise,
+                             bool removeStraySplash) {
+    using Problem = Simulation::StateCheck::Problem;
+    switch (problem) {
+    case Problem::OverTheWalls:
+        return "Raise the walls (the tank's max in constant/geometryDict) above the splash, or "
+               "collect the water that goes over them with an overtopping function object.";
+    case Problem::ThroughAWall:
+        return "Look for a gap in the walls of constant/geometryDict (an open end needs an "
+               "overtopping function object to collect the water); if it was pushed through "
+               "one, try " +
+               stabilise + ".";
+    case Problem::DensityOutOfBand:
+        return "Try " + stabilise +
+               (removeStraySplash ? "."
+                                  : " (a splash or film particle alone: removeStraySplash yes; "
+                                    "in system/controlDict).");
+    case Problem::NonFinite:
+    case Problem::None:
+        break;
     }
-    if (const Dictionary* ab = dict->findDict("absorption")) {
-        const DampingZone zone = readDampingZone(*ab);
-        sim.setDamping(zone);
-        char buf[160];
-        std::snprintf(buf, sizeof buf,
-                      "Absorption: damping zone %g <= x <= %g m, strength %g 1/s\n", zone.xStart,
-                      zone.xEnd, zone.strength);
-        text += buf;
-    }
-    return text;
+    return "Try " + stabilise + ".";
 }
 
 } // namespace
@@ -493,33 +442,9 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
                              "Try " + stabilise + ".");
         }
         const Simulation::StateCheck check = sim.checkState();
-        if (!check.sound()) {
-            using Problem = Simulation::StateCheck::Problem;
-            std::string hint;
-            switch (check.problem) {
-            case Problem::OverTheWalls:
-                hint = "Raise the walls (the tank's max in constant/geometryDict) above the "
-                       "splash, or collect the water that goes over them with an overtopping "
-                       "function object.";
-                break;
-            case Problem::ThroughAWall:
-                hint = "Look for a gap in the walls of constant/geometryDict (an open end needs an "
-                       "overtopping function object to collect the water); if it was pushed "
-                       "through one, try " +
-                       stabilise + ".";
-                break;
-            case Problem::DensityOutOfBand:
-                hint = "Try " + stabilise +
-                       (ctl.removeStraySplash ? "."
-                                              : " (a splash or film particle alone: "
-                                                "removeStraySplash yes; in "
-                                                "system/controlDict).");
-                break;
-            default:
-                hint = "Try " + stabilise + ".";
-            }
-            failUnstable(check.message, hint);
-        }
+        if (!check.sound())
+            failUnstable(check.message,
+                         unsoundStateHint(check.problem, stabilise, ctl.removeStraySplash));
         for (std::size_t k = 0; k < functions.size(); ++k)
             if (foSchedule[k].due(t)) {
                 functions[k]->execute(sim, t);
