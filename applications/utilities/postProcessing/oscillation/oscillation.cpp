@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
                              false);
         cl.options().add_options()("file", po::value<std::string>()->required(), "table file")(
             "column", po::value<int>()->default_value(1), "value column (0 is time)")(
-            "from", po::value<double>()->default_value(-1e300), "start time")(
+            "from", po::value<double>()->default_value(-1e300, "record start"), "start time")(
             "label", po::value<std::string>()->default_value(""), "label for the output line")(
             "length", po::value<double>(), "tank length l [m] (standing wave)")(
             "depth", po::value<double>(), "water depth d [m] (standing wave)")(

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
             "to", po::value<double>(), "comparison window end [s] (default: before the end taper)")(
             "correct", "correct the paddle file from the last run's gauge record, unless that "
                        "record already meets the targets")(
-            "rmsTarget", po::value<double>()->default_value(0.05),
+            "rmsTarget", po::value<double>()->default_value(0.05, "0.05"),
             "converged when RMS(error) / std(target) is below this")(
             "heightTarget", po::value<double>()->default_value(0.02),
             "... and the mean wave height is within this fraction")(
