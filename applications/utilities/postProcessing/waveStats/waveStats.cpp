@@ -40,9 +40,9 @@ int main(int argc, char** argv) {
         const double from = cl.get<double>("from"), to = cl.get<double>("to");
         const bool down = cl.has("down");
         std::printf("# waveStats: zero-%s-crossing analysis", down ? "down" : "up");
-        if (from > -1e300) std::printf(", t >= %g", from);
-        if (to < 1e300) std::printf(", t <= %g", to);
-        std::printf(" s\n# column\twaves\tHmean\tH1/3\tHmax\tTmean\tmeanLevel\n");
+        if (from > -1e300) std::printf(", t >= %g s", from);
+        if (to < 1e300) std::printf(", t <= %g s", to);
+        std::printf("\n# column\twaves\tHmean\tH1/3\tHmax\tTmean\tmeanLevel\n");
         for (std::size_t c = 1; c < table.columns.size(); ++c) {
             const nami::WaveStatistics s =
                 nami::zeroCrossingStatistics(table.columns[0], table.columns[c], from, to, down);
