@@ -70,8 +70,9 @@ public:
         std::snprintf(
             line, sizeof line,
             "mean discharge q over %g-%g s: %.6g m3/(m s) = %.6g l/(s m) = %.6g cm3/cm/s; "
-            "%ld particles, %.6g m3/m",
-            from_, std::min(to_, time), q, 1e3 * q, 1e4 * q, counter_.count(), counter_.volume());
+            "%ld particles, %.6g m3/m overtopped by %g s",
+            from_, std::min(to_, time), q, 1e3 * q, 1e4 * q, counter_.count(), counter_.volume(),
+            time);
         table_.comment(line);
         std::printf("Overtopping '%s': %s\n", name().c_str(), line);
     }

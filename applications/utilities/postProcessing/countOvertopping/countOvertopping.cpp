@@ -101,9 +101,9 @@ int main(int argc, char** argv) {
         }
         const double q = nami::meanDischarge(t, v, from, to);
         std::printf("# mean discharge q over %g-%g s: %.6g m3/(m s) = %.6g l/(s m) = %.6g "
-                    "cm3/cm/s; %ld particles, %.6g m3/m\n",
+                    "cm3/cm/s; %ld particles, %.6g m3/m overtopped by %g s\n",
                     std::max(from, t.front()), std::min(to, t.back()), q, 1e3 * q, 1e4 * q,
-                    counter.count(), counter.volume());
+                    counter.count(), counter.volume(), t.back());
         return 0;
     });
 }
