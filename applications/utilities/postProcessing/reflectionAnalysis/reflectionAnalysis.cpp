@@ -24,15 +24,19 @@ int main(int argc, char** argv) {
                              "coefficient from two gauges of a table (Goda & Suzuki 1976); "
                              "reads FILE or stdin.",
                              false);
-        cl.options().add_options()("file", po::value<std::string>(), "gauges table (default stdin)")(
+        cl.options().add_options()("file", po::value<std::string>(),
+                                   "gauges table (default stdin)")(
             "pair", po::value<std::vector<std::string>>()->multitoken(),
-            "the two gauges, the first nearer the wavemaker")(
-            "depth", po::value<double>(), "still-water depth at the pair [m]")(
-            "spacing", po::value<double>(), "gauge spacing [m] (default: from the table's comments)")(
-            "from", po::value<double>()->default_value(-1e300, "record start"), "start of the window [s]")(
+            "the two gauges, the first nearer the wavemaker")("depth", po::value<double>(),
+                                                              "still-water depth at the pair [m]")(
+            "spacing", po::value<double>(),
+            "gauge spacing [m] (default: from the table's comments)")(
+            "from", po::value<double>()->default_value(-1e300, "record start"),
+            "start of the window [s]")(
             "to", po::value<double>()->default_value(1e300, "record end"), "end of the window [s]")(
             "fLow", po::value<double>()->default_value(0.0), "lowest frequency used [Hz]")(
-            "fHigh", po::value<double>()->default_value(1e300, "no limit"), "highest frequency used [Hz]");
+            "fHigh", po::value<double>()->default_value(1e300, "no limit"),
+            "highest frequency used [Hz]");
         cl.positional("file", 1);
         if (!cl.parse(argc, argv)) return 0;
         if (!cl.has("pair") || cl.get<std::vector<std::string>>("pair").size() != 2)

@@ -19,9 +19,11 @@ int main(int argc, char** argv) {
             "column is time; reads FILE or stdin.",
             false);
         cl.options().add_options()("file", po::value<std::string>(), "input table (default stdin)")(
-            "from", po::value<double>()->default_value(-1e300, "record start"), "start of the analysis window [s]")(
-            "to", po::value<double>()->default_value(1e300, "record end"), "end of the analysis window [s]")(
-            "down", "zero-down-crossing instead of zero-up-crossing");
+            "from", po::value<double>()->default_value(-1e300, "record start"),
+            "start of the analysis window [s]")(
+            "to", po::value<double>()->default_value(1e300, "record end"),
+            "end of the analysis window [s]")("down",
+                                              "zero-down-crossing instead of zero-up-crossing");
         cl.positional("file", 1);
         if (!cl.parse(argc, argv)) return 0;
         nami::Table table;

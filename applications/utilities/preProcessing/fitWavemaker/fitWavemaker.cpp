@@ -106,12 +106,14 @@ int main(int argc, char** argv) {
                                    "the target record: a table 'time eta' (or with named columns)")(
             "gauge", po::value<std::string>()->default_value("G1"),
             "the gauge (of the 'gauges' function object) the record belongs to")(
-            "column", po::value<std::string>(), "the target file's column (default: the gauge's "
-                                                "name if it has one, else the second)")(
-            "x", po::value<double>(), "gauge position [m] instead of the gauge's")(
+            "column", po::value<std::string>(),
+            "the target file's column (default: the gauge's "
+            "name if it has one, else the second)")("x", po::value<double>(),
+                                                    "gauge position [m] instead of the gauge's")(
             "fLow", po::value<double>(), "lowest frequency generated [Hz] (default 0.5 f_peak)")(
             "fHigh", po::value<double>(), "highest frequency generated [Hz] (default 2 f_peak)")(
-            "taper", po::value<double>(), "taper at both ends of the record [s] (default 2 / f_peak)")(
+            "taper", po::value<double>(),
+            "taper at both ends of the record [s] (default 2 / f_peak)")(
             "relax", po::value<double>()->default_value(1.0),
             "fraction of the linear correction applied (0 < relax <= 1)")(
             "from", po::value<double>(), "comparison window start [s] (default: after the taper)")(
