@@ -8,16 +8,15 @@
 # time, and bench/damBreak puts a DualSPHysics row and its comparison into its tables.
 # (It checks our plumbing and parsing, not DualSPHysics.)
 set -u
-top="$1"; fail=0; n=0
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-check() { n=$((n+1)); if ! eval "$1"; then echo "FAIL $2"; fail=$((fail+1)); fi; }
-bin="$work/dsph/bin/linux"; mkdir -p "$bin"
-cat > "$bin/GenCase_linux64" <<'SH'
+. "$(dirname "$0")/common.sh"
+check() { if eval "$1"; then ok; else bad "$2"; fi; }
+dsphBin="$work/dsph/bin/linux"; mkdir -p "$dsphBin"
+cat > "$dsphBin/GenCase_linux64" <<'SH'
 #!/usr/bin/env bash
 [ -f "$1.xml" ] || { echo "no $1.xml" >&2; exit 1; }
 mkdir -p "$(dirname "$2")" && cp "$1.xml" "$2.xml" && touch "$2.bi4"
 SH
-cat > "$bin/DualSPHysics5.4CPU_linux64" <<'SH'
+cat > "$dsphBin/DualSPHysics5.4CPU_linux64" <<'SH'
 #!/usr/bin/env bash
 echo "$@" > args.DualSPHysics
 out=$4; mkdir -p "$out/data"
@@ -40,7 +39,7 @@ PART files.......................: $parts
 Finished execution (code=0).
 RUN
 SH
-cat > "$bin/PartVTK_linux64" <<'SH'
+cat > "$dsphBin/PartVTK_linux64" <<'SH'
 #!/usr/bin/env bash
 # -dirin DIR -savecsv PREFIX ...: per Part_k a CSV, the fluid's front at 1 + t^2, the
 # column at the back wall 2 - t high, t = k x 0.01 s.
@@ -54,7 +53,7 @@ for f in "$dir"/Part_*.bi4; do
         printf "0.5;0;0.5;3\n" }' > "${prefix}_$k.csv"
 done
 SH
-chmod +x "$bin"/*
+chmod +x "$dsphBin"/*
 export DUALSPHYSICS_DIR="$work/dsph"
 line=$("$top/bench/dualsphysicsDamBreak" "$work/run" 0.04 2 0.8 2> "$work/err")
 check '[ "$(echo "$line" | cut -d" " -f1-3)" = "7603 6000 12.500000" ]' "the run's particles, steps, runtime: got '$line' ($(cat "$work/err"))"
@@ -72,5 +71,4 @@ check 'grep -q "^| DualSPHysics dx 0.04, 1 threads |" "$work/table"' "no compari
 unset DUALSPHYSICS_DIR
 "$top/bench/damBreak" -dx 0.04 -threads 1 -hdx 2 -peers dualsphysics -work "$work/bench2" > "$work/table2" 2> "$work/benchErr2"
 check 'grep -q "set DUALSPHYSICS_DIR" "$work/benchErr2" && ! grep -q "^| DualSPHysics |" "$work/table2"' "without an install it must be skipped with a note"
-echo "$((n-fail)) passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -3,32 +3,29 @@
 # Allrun and Allclean write and remove only sibling folders named after the copy
 # (../<copy>_standard, _off, _record...), never the original tutorial's results.
 set -u
-top="$1"; fail=0; n=0
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/common.sh"
 . "$top/etc/bashrc"
 for dir in "$top"/tutorials/*/; do
     t=$(basename "$dir")
     # No script names a sibling folder by the tutorial's own name.
     for s in Allrun Allclean; do
         [ -f "$dir/$s" ] || continue
-        n=$((n+1))
         if grep -n "\.\./${t}_" "$dir/$s" | grep -v '^[0-9]*: *#'; then
-            echo "FAIL tutorials/$t/$s names ../${t}_... (a copy's run would write into the original's)"
-            fail=$((fail+1))
-        fi
+            bad "tutorials/$t/$s names ../${t}_... (a copy's run would write into the original's)"
+        else ok; fi
     done
     # The original's sibling results survive the copy's Allclean.
-    n=$((n+1))
     rm -rf "$work"/*
     cp -r "$dir" "$work/myCase"
     for suffix in _standard _off _record _record_calibration; do
         mkdir -p "$work/$t$suffix" && touch "$work/$t$suffix/keep"
         mkdir -p "$work/myCase$suffix"
     done
-    (cd "$work/myCase" && ./Allclean > /dev/null 2>&1) || { echo "FAIL tutorials/$t: the copy's Allclean failed"; fail=$((fail+1)); continue; }
+    (cd "$work/myCase" && ./Allclean > /dev/null 2>&1) || { bad "tutorials/$t: the copy's Allclean failed"; continue; }
+    kept=yes
     for suffix in _standard _off _record _record_calibration; do
-        [ -e "$work/$t$suffix/keep" ] || { echo "FAIL tutorials/$t: a copy's Allclean removed ../$t$suffix"; fail=$((fail+1)); }
+        [ -e "$work/$t$suffix/keep" ] || { bad "tutorials/$t: a copy's Allclean removed ../$t$suffix"; kept=""; }
     done
+    [ -z "$kept" ] || ok
 done
-echo "$((n-fail)) passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish
