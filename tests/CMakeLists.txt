@@ -40,6 +40,8 @@ add_test(NAME cli.tutorialDictionaries
 add_test(NAME cli.runFunctions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/runFunctions.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.tutorialCopies
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/tutorialCopies.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.seawallAllrun
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/seawallAllrun.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
 # bench/damBreak's DualSPHysics path against a stand-in install (issue #6).
 add_test(NAME cli.benchDualSPHysics
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/benchDualSPHysics.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
