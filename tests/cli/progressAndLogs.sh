@@ -35,6 +35,13 @@ for app in sampleGauges countOvertopping; do
     grep -q "$app: 11/11 time folders (100 %)" pty.$app && ok || bad "$app shows no progress on a terminal: $(cat pty.$app)"
     cmp -s table.$app tty.$app && ok || bad "$app's table differs on a terminal (progress on stdout?)"
 done
+# "-" names stdin, as for other Unix filters: the same table as with no file named.
+sampleGauges > gauges.tsv 2> /dev/null
+waveStats < gauges.tsv > stats.none && waveStats - < gauges.tsv > stats.dash && cmp -s stats.none stats.dash &&
+    [ "$(grep -vc '^#' stats.dash)" -ge 1 ] && ok || bad "waveStats - does not read stdin: $(head -3 stats.dash)"
+g=$(sed -n 's/^# gauge \([^ ]*\) .*/\1/p' gauges.tsv | head -2 | tr '\n' ' ')
+reflectionAnalysis -pair $g -depth 0.5 < gauges.tsv > refl.none 2>&1; reflectionAnalysis - -pair $g -depth 0.5 < gauges.tsv > refl.dash 2>&1
+cmp -s refl.none refl.dash && ok || bad "reflectionAnalysis - differs from stdin: $(head -3 refl.dash)"
 # Every application answers -help (and -version) with exit 0, even those with required
 # options (they used to refuse -help for the missing option).
 for app in waveSPH particleGen sampleGauges countOvertopping waveStats damBreakErrors oscillation \

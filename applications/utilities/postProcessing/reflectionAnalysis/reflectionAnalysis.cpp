@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
                              "reads FILE or stdin.",
                              false);
         cl.options().add_options()("file", po::value<std::string>(),
-                                   "gauges table (default stdin)")(
+                                   "gauges table (default, or -: stdin)")(
             "pair", po::value<std::vector<std::string>>()->multitoken(),
             "the two gauges, the first nearer the wavemaker")("depth", po::value<double>(),
                                                               "still-water depth at the pair [m]")(
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
         if (!cl.has("depth")) throw nami::InputError("reflectionAnalysis: give the depth at the pair: -depth H");
         const auto pair = cl.get<std::vector<std::string>>("pair");
         std::string text, source = "stdin";
-        if (cl.has("file")) {
+        if (cl.has("file") && cl.get<std::string>("file") != "-") {
             source = cl.get<std::string>("file");
             std::ifstream in(source);
             if (!in) throw nami::InputError("reflectionAnalysis: cannot open '" + source + "'");

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
             "Zero-crossing statistics (Goda) of each column of a table whose first "
             "column is time; reads FILE or stdin.",
             false);
-        cl.options().add_options()("file", po::value<std::string>(), "input table (default stdin)")(
+        cl.options().add_options()("file", po::value<std::string>(), "input table (default, or -: stdin)")(
             "from", po::value<double>()->default_value(-1e300, "record start"),
             "start of the analysis window [s]")(
             "to", po::value<double>()->default_value(1e300, "record end"),
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
         cl.positional("file", 1);
         if (!cl.parse(argc, argv)) return 0;
         nami::Table table;
-        if (cl.has("file")) {
+        if (cl.has("file") && cl.get<std::string>("file") != "-") {
             const std::string f = cl.get<std::string>("file");
             std::ifstream in(f);
             if (!in) throw nami::InputError("waveStats: cannot open '" + f + "'");
