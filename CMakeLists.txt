@@ -38,6 +38,30 @@ if(NAMI_NATIVE)
     endif()
   endif()
 endif()
+# Profile-guided optimisation (GCC): etc/build compiles with NAMI_PGO=generate, runs the
+# short training cases of etc/pgoTrain, then rebuilds with NAMI_PGO=use. The profiles
+# change branch layout, inlining and unrolling, not the formulas: results the same to
+# round-off, not bit for bit (bench/README.md, fourteenth round: the dam break 9-10 %
+# faster).
+set(NAMI_PGO "off" CACHE STRING "Profile-guided optimisation: off, generate or use")
+set_property(CACHE NAMI_PGO PROPERTY STRINGS off generate use)
+set(NAMI_PGO_DIR "${CMAKE_BINARY_DIR}/pgo" CACHE PATH "Where the training runs' profiles go")
+if(NOT NAMI_PGO STREQUAL "off")
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(WARNING "NAMI_PGO=${NAMI_PGO} needs GCC; building without profiles")
+  elseif(NAMI_PGO STREQUAL "generate")
+    # (single-threaded counters: the training runs use one thread)
+    add_compile_options(-fprofile-generate=${NAMI_PGO_DIR} -fprofile-update=single)
+    add_link_options(-fprofile-generate=${NAMI_PGO_DIR})
+  elseif(NAMI_PGO STREQUAL "use")
+    # Code the training did not run is optimised as without profiles; a source edited
+    # since the training loses its profile (a warning, not an error) until etc/build -retrain.
+    add_compile_options(-fprofile-use=${NAMI_PGO_DIR} -fprofile-partial-training
+                        -Wno-missing-profile -Wno-error=coverage-mismatch)
+  else()
+    message(FATAL_ERROR "NAMI_PGO must be off, generate or use, not '${NAMI_PGO}'")
+  endif()
+endif()
 # (GCC notes that a 64-byte vector type passes differently without AVX-512; all of this
 # build is compiled alike.)
 check_cxx_compiler_flag(-Wno-psabi NAMI_HAS_NO_PSABI)
