@@ -6,12 +6,15 @@
 # a hint naming the option; a particle with water all round it stops the run either way.
 # Still tank at dx 0.05 (0.5 m of water, walls to 0.6 m): one particle of the top row is
 # lifted 0.08 m into the air at 0.6 rho0 (no fluid within its kernel: it keeps that
-# density), or one in the middle of the water is set to 0.6 rho0.
+# density), or the whole top row (20) 0.3 m, or one in the middle of the water is set to
+# 0.6 rho0. More than 10 (0.1 % of the water, at least 10) removed as drops is a flow going
+# unstable: the run stops; splash thrown over the walls is not: it is removed, booked and
+# warned about once past the same share, and the run goes on.
 set -u
 . "$(dirname "$0")/common.sh"
 export OMP_NUM_THREADS=1
 
-prepare() { # name where(air|inside) removeStraySplash(yes|no)
+prepare() { # name where(air|row|inside) removeStraySplash(yes|no)
     local dir="$work/$1"
     coarseCopy stillWater "$dir" 0.05
     sed -i 's/^endTime .*/endTime         0.05;/; s/^writeInterval .*/writeInterval   0.05;/' "$dir/system/controlDict"
@@ -25,6 +28,9 @@ z = m.points[fluid, 2]
 if sys.argv[2] == "air":
     i = fluid[np.argmax(z)]
     m.points[i, 2] += 0.08
+elif sys.argv[2] == "row":
+    i = fluid[z > z.max() - 0.01]
+    m.points[i, 2] += 0.3
 else:
     x = m.points[fluid, 0]
     i = fluid[np.argmin((x - 0.5) ** 2 + (z - 0.25) ** 2)]
@@ -56,6 +62,29 @@ n=$(grep -c '^Removed a stray splash particle at t = .*thrown over the walls' "$
 [ "$n" -ge 1 ] && ok || bad "overWalls: no removal line for splash over the walls"
 grep -q "^Ledger: 800 fluid particles at the start = $((800 - n)) in the domain + 0 overtopped + $n removed otherwise" "$over/log" \
     && ok || bad "overWalls: ledger ($n removed): $(grep '^Ledger' "$over/log")"
+# (a handful here: 5 to 11 as round-off moves the splash; warned about past 10)
+w=$(grep -c '^Warning: .* thrown over the walls and removed' "$over/err")
+[ "$w" = "$((n > 10 ? 1 : 0))" ] && ok || bad "overWalls: $w warnings for $n removed over the walls"
+# Twice the water in the same tank: ~50 over the walls, far more than 10: warned once, the run
+# goes on to its end, the ledger exact.
+many="$work/overWallsMany"
+cp -r "$over" "$many" && rm -rf "$many"/[0-9]* "$many"/log* "$many"/err "$many/postProcessing"
+sed -i '/^fluid/,$ s/max     (1 2);/max     (2 2);/' "$many/constant/geometryDict"
+(cd "$many" && particleGen > log.particleGen 2>&1 && timeout 300 waveSPH -quiet > log 2> err); rc=$?
+[ "$rc" = 0 ] && ok || bad "overWallsMany: exit code $rc (want 0): $(cat "$many/err")"
+n=$(grep -c '^Removed a stray splash particle at t = .*thrown over the walls' "$many/log")
+[ "$n" -gt 20 ] && ok || bad "overWallsMany: only $n over the walls (the case should throw many)"
+all=$(grep -c '^Removed a stray splash particle' "$many/log") # (and a few drops in the air)
+grep -q "^Ledger: 1600 fluid particles at the start = $((1600 - all)) in the domain + 0 overtopped + $all removed otherwise" "$many/log" \
+    && ok || bad "overWallsMany: ledger ($all removed): $(grep '^Ledger' "$many/log")"
+[ "$(grep -c '^Warning: .* thrown over the walls and removed by t = .*(more than 10, 0.1 % of the water): the walls are lower' "$many/err")" = 1 ] \
+    && ok || bad "overWallsMany: not one warning: $(cat "$many/err")"
+
+# Twenty drops in the air: more than 10 stray drops, the run stops as unstable.
+prepare rowOn row yes && (cd "$work/rowOn" && timeout 120 waveSPH > log 2> err); rc=$?
+[ "$rc" = 1 ] && ok || bad "rowOn: exit code $rc (want 1): $(cat "$work/rowOn/err")"
+grep -q 'unstable .*20 stray splash particles removed (more than 10, 0.1 % of the water; removeStraySplash)' "$work/rowOn/err" \
+    && ok || bad "rowOn: message: $(cat "$work/rowOn/err")"
 
 # The same drop, option off: the run stops, naming the option.
 prepare dropOff air no && (cd "$work/dropOff" && timeout 120 waveSPH > log 2> err); rc=$?

@@ -57,7 +57,8 @@ public:
         std::vector<std::int64_t> ids;
         std::vector<double> masses;
         for (std::size_t i = 0; i < pa.size(); ++i)
-            if (marks[i] == Simulation::strayRemoval && pa.isFluid(i) &&
+            if ((marks[i] == Simulation::strayRemoval || marks[i] == Simulation::overWallsRemoval) &&
+                pa.isFluid(i) &&
                 (pa.x[i] >= counter_.xLine() || counter_.counted(pa.id[i]))) {
                 marks[i] = Simulation::overtoppedRemoval;
                 ids.push_back(pa.id[i]), masses.push_back(pa.m[i]);

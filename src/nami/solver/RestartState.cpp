@@ -27,6 +27,7 @@ void writeRestartState(const std::string& timeDir, const RestartState& s) {
        << "    initial      " << s.initialFluid << ";\n"
        << "    overtopped   " << s.overtopped << ";\n"
        << "    removedOther " << s.removedOther << ";\n"
+       << "    removedOverWalls " << s.removedOverWalls << ";\n"
        << "}\n"
        << "functionObjects\n{\n"
        << s.functionObjects << "}\n";
@@ -52,10 +53,13 @@ bool readRestartState(const std::string& timeDir, RestartState& s) {
     s.step = d->get<long>("index");
     s.maxAcceleration = d->getNonNegative("maxAcceleration");
     const Dictionary& l = d->subDict("ledger");
-    l.checkKeywords({"initial", "overtopped", "removedOther"});
+    l.checkKeywords({"initial", "overtopped", "removedOther", "removedOverWalls"});
     s.initialFluid = std::size_t(l.get<long>("initial"));
     s.overtopped = std::size_t(l.get<long>("overtopped"));
     s.removedOther = std::size_t(l.get<long>("removedOther"));
+    s.removedOverWalls = std::size_t(l.getOrDefault<long>("removedOverWalls", 0));
+    if (s.removedOverWalls > s.removedOther)
+        l.fail("removedOverWalls", "must not exceed removedOther (of which it is a part)");
     if (!d->isDict("functionObjects")) d->failMissing("functionObjects", "a sub-dictionary");
     s.file = std::shared_ptr<const Dictionary>(std::move(d));
     return true;

@@ -18,6 +18,7 @@ struct RestartState {
     long step = 0;
     double maxAcceleration = 0;
     std::size_t initialFluid = 0, overtopped = 0, removedOther = 0;
+    std::size_t removedOverWalls = 0; // of removedOther (0 in files written before it was kept)
     // Writing: entries 'name { ... }' from FunctionObject::writeState, one per object.
     std::string functionObjects;
     // Writing: the wavemaker's state entries (active absorption), "" for none.

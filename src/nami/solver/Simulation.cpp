@@ -146,7 +146,7 @@ void Simulation::removeMarked(const std::vector<char>& marks) {
             if (marks[i] == overtoppedRemoval)
                 ++overtopped_, volume += pa_.m[i] / prm_.eos.rho0;
             else
-                ++removedStray_;
+                ++removedStray_, removedOverWalls_ += marks[i] == overWallsRemoval;
             continue;
         }
         kept.push_back(i);

@@ -72,16 +72,22 @@ public:
     // overtopped and been counted); they are booked in the ledger as 'overtopped'.
     void removeOvertopped(const std::vector<char>& remove);
     // What removeMarked does with a particle.
-    enum Removal : char { notRemoved = 0, strayRemoval = 1, overtoppedRemoval = 2 };
+    // (overWallsRemoval: splash thrown over the walls; booked 'removed otherwise' as a stray
+    // is, and counted apart: the walls too low for the flow, not the flow going unstable)
+    enum Removal : char { notRemoved = 0, strayRemoval = 1, overtoppedRemoval = 2, overWallsRemoval = 3 };
     // The particle ledger: fluid in the domain + overtopped + removed otherwise = initial.
     struct Ledger {
         std::size_t initial = 0, inDomain = 0, overtopped = 0, removedOther = 0;
         bool balanced() const { return inDomain + overtopped + removedOther == initial; }
     };
     Ledger ledger() const;
-    void setLedgerHistory(std::size_t initial, std::size_t overtopped, std::size_t removedOther) {
+    void setLedgerHistory(std::size_t initial, std::size_t overtopped, std::size_t removedOther,
+                          std::size_t removedOverWalls) {
         initialFluid_ = initial, overtopped_ = overtopped, removedStray_ = removedOther;
+        removedOverWalls_ = removedOverWalls;
     }
+    // Of the ledger's 'removed otherwise': the splash thrown over the walls.
+    std::size_t removedOverWalls() const { return removedOverWalls_; }
     // Marks every stray splash particle strayRemoval: a fluid particle whose density has
     // left the plausible band (0.7-1.3 rho0, checkState) while it has little water around
     // it (the fluid's kernel sum, sum_b V_b W_ab with itself, below strayFluidSupport; ~1
@@ -89,7 +95,8 @@ public:
     // particle, in index order, in 'lines' (id, position, velocity, density, support) for
     // the log. A particle with water all round it is left for checkState, as is one gone out
     // through a wall; splash thrown over the walls (beyond the outermost wall particles above
-    // the highest, or out of the domain with its flight traced back over them) is marked.
+    // the highest, or out of the domain with its flight traced back over them) is marked
+    // overWallsRemoval.
     static constexpr double strayFluidSupport = 0.75;
     std::vector<char> findStraySplash(std::vector<std::string>& lines) const;
     // Takes out the particles marked strayRemoval (booked 'removed otherwise') and
@@ -192,6 +199,7 @@ private:
     bool listReleased_ = false; // valid, but its rows freed (releaseNeighbourList)
     std::vector<double> xBuild_, zBuild_;
     std::size_t initialFluid_ = 0, overtopped_ = 0, removedStray_ = 0;
+    std::size_t removedOverWalls_ = 0; // of removedStray_
     void refreshNeighbours();
     void compact(const std::vector<std::size_t>& keep); // keeps only these, in this order
     void buildNeighbours(); // from xBuild_, zBuild_

@@ -114,7 +114,7 @@ std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) c
             s << where(i) << "thrown over the walls (their highest particle at z = " << wallTop_
               << " m)";
             lines.push_back(s.str());
-            marks[i] = strayRemoval;
+            marks[i] = overWallsRemoval;
             continue;
         }
         if (!pa_.isFluid(i) || (ratio > 0.7 && ratio < 1.3) || !std::isfinite(ratio)) continue;

@@ -70,6 +70,7 @@ RestartState captureState(const Simulation& sim, long step,
     s.maxAcceleration = sim.maxAcceleration();
     const Simulation::Ledger l = sim.ledger();
     s.initialFluid = l.initial, s.overtopped = l.overtopped, s.removedOther = l.removedOther;
+    s.removedOverWalls = sim.removedOverWalls();
     s.wavemaker = sim.wavemakerStateEntries();
     for (const auto& f : functions) {
         const std::string entries = f->stateEntries();
@@ -195,7 +196,8 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     sim.setTime(t0);
     if (haveState) {
         sim.setMaxAcceleration(saved.maxAcceleration);
-        sim.setLedgerHistory(saved.initialFluid, saved.overtopped, saved.removedOther);
+        sim.setLedgerHistory(saved.initialFluid, saved.overtopped, saved.removedOther,
+                             saved.removedOverWalls);
     }
     const std::string wavemakerText = setUpWaveBoundaries(
         caseDir, sim, depth, ctl, paddleReference, haveState ? &saved : nullptr, fluid.rho0);
@@ -349,7 +351,7 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
 
     const auto wall0 = std::chrono::steady_clock::now();
     const long steps0 = step;
-    bool warnedFixedDt = false;
+    bool warnedFixedDt = false, warnedOverWalls = false;
     auto elapsed = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     };
@@ -432,14 +434,26 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
                 sim.removeMarked(marks);
             }
             // A few drops are spray the model cannot carry; many are a flow going unstable.
-            // (The ledger counts the water afresh: only when something was removed.)
+            // Splash thrown over the walls is neither: the walls are lower than the flow
+            // throws it (told once, past the same share). (The ledger counts the water
+            // afresh: only when something was removed.)
             const Simulation::Ledger l = lines.empty() ? Simulation::Ledger{} : sim.ledger();
-            const std::size_t removed = l.removedOther;
+            const std::size_t overWalls = lines.empty() ? 0 : sim.removedOverWalls();
+            const std::size_t removed = l.removedOther - overWalls;
             const std::size_t allowed = std::max<std::size_t>(10, l.initial / 1000);
             if (removed > allowed)
                 failUnstable(std::to_string(removed) + " stray splash particles removed (more than " +
                                  std::to_string(allowed) + ", 0.1 % of the water; removeStraySplash)",
                              "Try " + stabilise + ".");
+            if (overWalls > allowed && !warnedOverWalls) {
+                std::fprintf(stderr,
+                             "Warning: %zu fluid particles thrown over the walls and removed by t = "
+                             "%.6g s (more than %zu, 0.1 %% of the water): the walls are lower than "
+                             "the flow's splash; raise them (constant/geometryDict, tank max) if "
+                             "that water matters\n",
+                             overWalls, t, allowed);
+                warnedOverWalls = true;
+            }
         }
         const Simulation::StateCheck check = sim.checkState();
         if (!check.sound())
@@ -512,8 +526,9 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
                     c->volume(), c->displacement(t), c->target());
     if (ctl.removeStraySplash)
         std::printf("Stray splash: %zu fluid particles removed (density out of 0.7-1.3 rho0 with "
-                    "a fluid kernel sum below %g, or thrown over the walls; removeStraySplash)\n",
-                    ledger.removedOther, Simulation::strayFluidSupport);
+                    "a fluid kernel sum below %g, or thrown over the walls: %zu of them; "
+                    "removeStraySplash)\n",
+                    ledger.removedOther, Simulation::strayFluidSupport, sim.removedOverWalls());
     if (sim.settings().scheme.contactRadius > 0)
         std::printf("Wall contact: %ld fluid particle-evaluations pushed off a wall particle "
                     "closer than %g dx\n",
