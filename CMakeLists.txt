@@ -41,7 +41,7 @@ endif()
 # Profile-guided optimisation (GCC): etc/build compiles with NAMI_PGO=generate, runs the
 # short training cases of etc/pgoTrain, then rebuilds with NAMI_PGO=use. The profiles
 # change branch layout, inlining and unrolling, not the formulas: results the same to
-# round-off, not bit for bit (bench/README.md, fourteenth round: the dam break 9-10 %
+# round-off, not bit for bit (bench/README.md, fourteenth round: the dam break 7-11 %
 # faster).
 set(NAMI_PGO "off" CACHE STRING "Profile-guided optimisation: off, generate or use")
 set_property(CACHE NAMI_PGO PROPERTY STRINGS off generate use)
