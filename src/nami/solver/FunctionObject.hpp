@@ -40,7 +40,8 @@ public:
     // simulation (the overtopping counter removes the water it has counted).
     virtual void execute(Simulation& sim, double time) = 0;
     // Called in the step where the solver is about to take out the fluid particles marked
-    // Simulation::strayRemoval in 'marks' (stray splash): an object that accounts for water
+    // Simulation::strayRemoval or overWallsRemoval in 'marks' (stray splash, splash thrown
+    // over the walls): an object that accounts for water
     // leaving may claim some, marking them Simulation::overtoppedRemoval (the overtopping
     // counter: those it has counted or that are past its line have overtopped).
     virtual void claimRemoved(const Particles& /*pa*/, std::vector<char>& /*marks*/) {}
