@@ -22,7 +22,7 @@ for t in verticalSeawall flareSeawall; do
     ./Allclean > /dev/null; ./Allrun > out.log 2>&1 || bad "$t: the changed copy's Allrun failed: $(tail -3 out.log)"
     grep -q "(paper: computed" out.log && bad "$t: the paper's values printed for another geometry" || ok
     grep -q "no paper values: constant/geometryDict differ" out.log && ok || bad "$t: the report does not say why no paper values"
-    # A named resolution still sets it (quick is the shipped dx), a bad word is refused.
+    # A word that is no option is refused with the usage line.
     ./Allrun bogus > out.log 2>&1 && bad "$t: Allrun bogus succeeded" || ok
     grep -q "usage: ./Allrun \[quick|paper\]" out.log && ok || bad "$t: Allrun bogus gave no usage line"
     sed -i '/averageFrom/d' system/controlDict
