@@ -143,6 +143,67 @@ TEST(WallContact, ThrowsNothingOffTheEndOfAWall) {
     EXPECT_GT(closest, 0.3 * dx);
 }
 
+// The pass looks for wall particles only where a particle's stencil holds one
+// (CellStencil::wallAmong): a long tank of water at rest beside one wall, pressures 0, every
+// third particle of the first column moved to 0.6 dx from the wall's first layer (inside the
+// contact's 0.7 dx). Asserted against a search over all pairs: wallAmong says for each particle
+// whether a wall particle is among its candidates; the contact pushes exactly the fluid
+// particles with a wall particle within 0.7 dx, and every other one feels gravity alone.
+TEST(WallContact, ReachesEveryParticleNearAWallWhereverTheWaterIs) {
+    const double dx = 0.02, c0 = 20;
+    const WendlandC2 kernel(2 * dx);
+    InteractionParams prm;
+    prm.eos = TaitEos(1000, c0, 7);
+    prm.contactRadius = 0.7 * dx;
+    prm.contactStrength = c0 * c0 / prm.contactRadius;
+    Particles pa;
+    for (int i = 0; i < 40; ++i) {
+        for (int k = 0; k < 4; ++k) // the wall: its surface x = 0, facing +x
+            pa.add(-(k + 0.5) * dx, (i + 0.5) * dx, 1000 * dx * dx, 1000, ParticleType::Wall);
+        for (int j = 0; j < 80; ++j) // 1.6 m of water: most of it 10 dx and more from the wall
+            pa.add((j == 0 && i % 3 == 0 ? 0.1 : j + 0.5) * dx, (i + 0.5) * dx, 1000 * dx * dx,
+                   1000, ParticleType::Fluid);
+    }
+    CellList cells;
+    cells.build(pa.x, pa.z, CellStencil::cellSize(kernel.radius()));
+    pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
+    CellStencil stencil;
+    stencil.build(pa.x, pa.z, pa.type, kernel.radius());
+    int withoutWalls = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        bool wall = false;
+        const CellStencil::Runs& runs = stencil.runs(i);
+        for (int r = 0; r < runs.count; ++r)
+            for (int b = runs.first[r]; b < runs.last[r]; ++b)
+                wall = wall || !pa.isFluid(std::size_t(b));
+        EXPECT_EQ(stencil.wallAmong(i), wall) << "particle " << i;
+        withoutWalls += !wall;
+    }
+    EXPECT_GT(withoutWalls, int(pa.size()) / 2); // most of the water: the path without walls
+    ParticleFactors factors;
+    factors.update(pa, prm.eos, false);
+    std::vector<double> ax(pa.size(), 0), az(pa.size(), 0);
+    long contacts = 0;
+    computeAcceleration<WendlandC2, MomentumForm::EnergyConserving, false>(
+        pa, stencil, kernel, prm, factors, ax, az, contacts);
+    long near = 0;
+    for (std::size_t a = 0; a < pa.size(); ++a) {
+        if (!pa.isFluid(a)) continue;
+        bool close = false;
+        for (std::size_t w = 0; w < pa.size(); ++w)
+            close = close || (!pa.isFluid(w) &&
+                              std::hypot(pa.x[a] - pa.x[w], pa.z[a] - pa.z[w]) < prm.contactRadius);
+        near += close;
+        if (close)
+            EXPECT_GT(ax[a], 0.0) << "particle at x = " << pa.x[a] / dx << " dx not pushed off";
+        else
+            EXPECT_TRUE(ax[a] == prm.g.x && az[a] == prm.g.z)
+                << "particle at x = " << pa.x[a] / dx << " dx pushed";
+    }
+    EXPECT_EQ(near, 14); // rows 0, 3, ..., 39
+    EXPECT_EQ(contacts, near);
+}
+
 // The pairs' summed push is turned onto the wall's outward normal with its size kept,
 // whatever its direction: beside a convex tip's last wall particle it may point along the
 // wall or into it (110 degrees from the normal under the flare's overhang at dx 0.04),

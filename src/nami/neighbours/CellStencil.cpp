@@ -38,13 +38,16 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
     fluidBefore[0] = 0;
     for (long i = 0; i < n; ++i)
         fluidBefore[std::size_t(i) + 1] = fluidBefore[std::size_t(i)] + (type[std::size_t(i)] == 0);
-    cellHasFluid_.resize(cellRuns_.size());
+    cellHasFluid_.resize(cellRuns_.size()), cellHasWall_.resize(cellRuns_.size());
     threadLoop(long(cellRuns_.size()), [&](long c) {
         const Runs& r = cellRuns_[std::size_t(c)];
-        int fluid = 0;
-        for (int k = 0; k < r.count; ++k)
+        int fluid = 0, all = 0;
+        for (int k = 0; k < r.count; ++k) {
             fluid += fluidBefore[std::size_t(r.last[k])] - fluidBefore[std::size_t(r.first[k])];
+            all += r.last[k] - r.first[k];
+        }
         cellHasFluid_[std::size_t(c)] = fluid > 0;
+        cellHasWall_[std::size_t(c)] = all > fluid;
     });
     cellOf_.resize(std::size_t(n)), fluid_.resize(std::size_t(n)),
         fluidSingle_.resize(std::size_t(n));

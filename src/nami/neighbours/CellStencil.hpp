@@ -73,6 +73,8 @@ public:
     // Whether any fluid particle is among them (a wall particle without one, far from the
     // water, has nothing to sum).
     bool fluidAmong(std::size_t i) const { return cellHasFluid_[std::size_t(cellOf_[i])] != 0; }
+    // Whether any wall particle is among them (none: no pair of particle i's involves a wall).
+    bool wallAmong(std::size_t i) const { return cellHasWall_[std::size_t(cellOf_[i])] != 0; }
     std::size_t size() const { return cellOf_.size(); }
     // 1 for a fluid particle, 0 for a wall's, per particle: the loops' weight for the
     // terms between fluid particles only (no branch on the type per candidate).
@@ -89,6 +91,7 @@ public:
         std::vector<int>().swap(cellOf_);
         std::vector<Runs>().swap(cellRuns_);
         std::vector<char>().swap(cellHasFluid_);
+        std::vector<char>().swap(cellHasWall_);
         std::vector<double>().swap(fluid_);
         std::vector<float>().swap(fluidSingle_);
         std::vector<int>().swap(bands_);
@@ -99,7 +102,7 @@ public:
 private:
     std::vector<int> cellOf_;
     std::vector<Runs> cellRuns_;
-    std::vector<char> cellHasFluid_;
+    std::vector<char> cellHasFluid_, cellHasWall_;
     std::vector<double> fluid_;
     std::vector<float> fluidSingle_;
     std::vector<int> bands_;

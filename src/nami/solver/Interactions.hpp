@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace nami {
@@ -281,65 +282,81 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
             const S cA = Viscous ? c[a] : 0;
             V sxA{}, szA{}, bxx{}, bxz{}, bzz{}, gsx{}, gsz{};
             V nearestA = splat<V>(farAway);
-            forEachLaterCandidateBlock<V>(
-                cells.runs(std::size_t(a)), a, n,
-                [ =, &sxA, &szA, &bxx, &bxz, &bzz, &gsx, &gsz, &
-                  nearestA ](int b0, auto weight) __attribute__((always_inline)) {
-                    using T = decltype(weight);
-                    const T dx = differenceLanes<T>(xa, x + b0),
-                            dz = differenceLanes<T>(za, z + b0);
-                    const T r2 = dx * dx + dz * dz;
-                    const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
-                    const T fluidB = loadLanes<T>(fluid + b0);
-                    // The pair's term for a (qA) and for b (qB), m P_ab with P_ab the pressure
-                    // term, (p_a + p_b) / (rho_a rho_b) in the paper's form (each particle's
-                    // 1 / rho applied to its sums at the end) or p_a / rho_a^2 + p_b / rho_b^2
-                    // in Monaghan's, plus Pi_ab, the artificial viscosity (fluid pairs only).
-                    const T P = pA + loadLanes<T>(pairP + b0);
-                    T qA, qB;
-                    if constexpr (ec)
-                        qA = P * loadLanes<T>(volume + b0), qB = P * volumeA;
-                    else
-                        qA = P * loadLanes<T>(mS + b0), qB = P * mA;
-                    if constexpr (Viscous) {
-                        const T vDotR = (vxa - loadLanes<T>(vxS + b0)) * dx +
-                                        (vza - loadLanes<T>(vzS + b0)) * dz;
-                        const T rhoB = loadLanes<T>(rhoS + b0), mB = loadLanes<T>(mS + b0);
-                        const T Pi =
-                            (fluidA * fluidB) *
-                            artificialViscosity(vDotR, r2, h, S(0.5) * (cA + loadLanes<T>(c + b0)),
-                                                rhoRefS + S(0.5) * (rhoA + rhoB), alpha, beta);
+            // The smallest r^2 to a wall particle, for the wall contact, is tracked only where
+            // the stencil holds one: elsewhere (most of the water) no pair could change it.
+            auto visitPairs = [&](auto nearWall) __attribute__((always_inline)) {
+                constexpr bool trackWalls = decltype(nearWall)::value;
+                forEachLaterCandidateBlock<V>(
+                    cells.runs(std::size_t(a)), a, n,
+                    [ =, &sxA, &szA, &bxx, &bxz, &bzz, &gsx, &gsz, &
+                      nearestA ](int b0, auto weight) __attribute__((always_inline)) {
+                        using T = decltype(weight);
+                        const T dx = differenceLanes<T>(xa, x + b0),
+                                dz = differenceLanes<T>(za, z + b0);
+                        const T r2 = dx * dx + dz * dz;
+                        const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
+                        const T fluidB = loadLanes<T>(fluid + b0);
+                        // The pair's term for a (qA) and for b (qB), m P_ab with P_ab the pressure
+                        // term, (p_a + p_b) / (rho_a rho_b) in the paper's form (each particle's
+                        // 1 / rho applied to its sums at the end) or p_a / rho_a^2 + p_b / rho_b^2
+                        // in Monaghan's, plus Pi_ab, the artificial viscosity (fluid pairs only).
+                        const T P = pA + loadLanes<T>(pairP + b0);
+                        T qA, qB;
                         if constexpr (ec)
-                            qA += Pi * ((rhoRefS + rhoA) * mB), qB += Pi * ((rhoRefS + rhoB) * mA);
+                            qA = P * loadLanes<T>(volume + b0), qB = P * volumeA;
                         else
-                            qA += Pi * mB, qB += Pi * mA;
-                    }
-                    const T sA = qA * F, sB = qB * F;
-                    accumulate(sxA, sA * dx);
-                    accumulate(szA, sA * dz);
-                    subtractFrom(sx + b0, sB * dx); // r_ba = -r_ab
-                    subtractFrom(sz + b0, sB * dz);
-                    if constexpr (Gradient) { // fluid pairs only; b's sums as a's with r_ba r_ba^T
-                        const T FVB = F * fluidB * loadLanes<T>(volume + b0),
-                                FVA = F * (fluidA * volumeA);
-                        const T dRho = loadLanes<T>(rhoS + b0) - rhoA;
-                        const T dxx = dx * dx, dxz = dx * dz, dzz = dz * dz;
-                        accumulate(bxx, -FVB * dxx), accumulate(bxz, -FVB * dxz),
-                            accumulate(bzz, -FVB * dzz);
-                        accumulate(gsx, dRho * FVB * dx), accumulate(gsz, dRho * FVB * dz);
-                        subtractFrom(gb[0] + b0, FVA * dxx), subtractFrom(gb[1] + b0, FVA * dxz);
-                        subtractFrom(gb[2] + b0, FVA * dzz);
-                        addTo(gb[3] + b0, dRho * FVA * dx), addTo(gb[4] + b0, dRho * FVA * dz);
-                    }
-                    if (aFluid) // (a fluid candidate, or one weighted 0, as far away)
-                        keepSmallest(nearestA,
-                                     select(weight > 0, r2 + fluidB * farAway, splat<T>(farAway)));
-                    else
-                        keepSmallestAt(nearest + b0, select(weight > 0, r2, splat<T>(farAway)));
-                });
+                            qA = P * loadLanes<T>(mS + b0), qB = P * mA;
+                        if constexpr (Viscous) {
+                            const T vDotR = (vxa - loadLanes<T>(vxS + b0)) * dx +
+                                            (vza - loadLanes<T>(vzS + b0)) * dz;
+                            const T rhoB = loadLanes<T>(rhoS + b0), mB = loadLanes<T>(mS + b0);
+                            const T Pi = (fluidA * fluidB) *
+                                         artificialViscosity(
+                                             vDotR, r2, h, S(0.5) * (cA + loadLanes<T>(c + b0)),
+                                             rhoRefS + S(0.5) * (rhoA + rhoB), alpha, beta);
+                            if constexpr (ec)
+                                qA += Pi * ((rhoRefS + rhoA) * mB),
+                                    qB += Pi * ((rhoRefS + rhoB) * mA);
+                            else
+                                qA += Pi * mB, qB += Pi * mA;
+                        }
+                        const T sA = qA * F, sB = qB * F;
+                        accumulate(sxA, sA * dx);
+                        accumulate(szA, sA * dz);
+                        subtractFrom(sx + b0, sB * dx); // r_ba = -r_ab
+                        subtractFrom(sz + b0, sB * dz);
+                        if constexpr (Gradient) { // fluid pairs only; b's sums as a's with r_ba
+                                                  // r_ba^T
+                            const T FVB = F * fluidB * loadLanes<T>(volume + b0),
+                                    FVA = F * (fluidA * volumeA);
+                            const T dRho = loadLanes<T>(rhoS + b0) - rhoA;
+                            const T dxx = dx * dx, dxz = dx * dz, dzz = dz * dz;
+                            accumulate(bxx, -FVB * dxx), accumulate(bxz, -FVB * dxz),
+                                accumulate(bzz, -FVB * dzz);
+                            accumulate(gsx, dRho * FVB * dx), accumulate(gsz, dRho * FVB * dz);
+                            subtractFrom(gb[0] + b0, FVA * dxx),
+                                subtractFrom(gb[1] + b0, FVA * dxz);
+                            subtractFrom(gb[2] + b0, FVA * dzz);
+                            addTo(gb[3] + b0, dRho * FVA * dx), addTo(gb[4] + b0, dRho * FVA * dz);
+                        }
+                        if constexpr (trackWalls) {
+                            if (aFluid) // (a fluid candidate, or one weighted 0, as far away)
+                                keepSmallest(nearestA, select(weight > 0, r2 + fluidB * farAway,
+                                                              splat<T>(farAway)));
+                            else
+                                keepSmallestAt(nearest + b0,
+                                               select(weight > 0, r2, splat<T>(farAway)));
+                        }
+                    });
+            };
+            const bool nearWall = cells.wallAmong(std::size_t(a)); // (always, for a wall particle)
+            if (nearWall)
+                visitPairs(std::true_type{});
+            else
+                visitPairs(std::false_type{});
             if (!aFluid) return;
             sx[a] = S(sx[a] + sumLanes(sxA)), sz[a] = S(sz[a] + sumLanes(szA));
-            nearest[a] = minLanes(nearest[a], smallestLane(nearestA));
+            if (nearWall) nearest[a] = minLanes(nearest[a], smallestLane(nearestA));
             if constexpr (Gradient) {
                 S* const sums[5] = {gb[0] + a, gb[1] + a, gb[2] + a, gb[3] + a, gb[4] + a};
                 const V lanes[5] = {bxx, bxz, bzz, gsx, gsz};
