@@ -20,6 +20,15 @@ namespace {
 double magnitude(double r, double r0, double strength) {
     return wallContactFactor(r * r, r0, strength) * r;
 }
+// The particles sorted into the cell order the stencil needs, and the stencil built on them.
+CellStencil sortedStencil(Particles& pa, double radius) {
+    CellList cells;
+    cells.build(pa.x, pa.z, CellStencil::cellSize(radius));
+    pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
+    CellStencil stencil;
+    stencil.build(pa.x, pa.z, pa.type, radius);
+    return stencil;
+}
 } // namespace
 
 TEST(WallContact, ActsOnlyCloserThanItsRadiusAndGrowsSmoothlyInward) {
@@ -117,11 +126,7 @@ TEST(WallContact, ThrowsNothingOffTheEndOfAWall) {
     std::vector<double> ax, az;
     ParticleFactors factors;
     for (int step = 0; step < 120; ++step) { // 0.022 s: past the end at ~6 ms
-        CellList cells;
-        cells.build(pa.x, pa.z, CellStencil::cellSize(kernel.radius()));
-        pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
-        CellStencil stencil;
-        stencil.build(pa.x, pa.z, pa.type, kernel.radius());
+        const CellStencil stencil = sortedStencil(pa, kernel.radius());
         factors.update(pa, prm.eos, false);
         ax.assign(pa.size(), 0), az.assign(pa.size(), 0);
         long contacts = 0;
@@ -164,11 +169,7 @@ TEST(WallContact, ReachesEveryParticleNearAWallWhereverTheWaterIs) {
             pa.add((j == 0 && i % 3 == 0 ? 0.1 : j + 0.5) * dx, (i + 0.5) * dx, 1000 * dx * dx,
                    1000, ParticleType::Fluid);
     }
-    CellList cells;
-    cells.build(pa.x, pa.z, CellStencil::cellSize(kernel.radius()));
-    pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
-    CellStencil stencil;
-    stencil.build(pa.x, pa.z, pa.type, kernel.radius());
+    const CellStencil stencil = sortedStencil(pa, kernel.radius());
     int withoutWalls = 0;
     for (std::size_t i = 0; i < pa.size(); ++i) {
         bool wall = false;
@@ -216,11 +217,7 @@ TEST(WallContact, TurnsThePushOntoTheWallNormalWhateverItsDirection) {
         for (int k = 0; k < 4; ++k)
             pa.add(-(k + 0.5) * dx, (i + 0.5) * dx, 1000 * dx * dx, 1000, ParticleType::Wall);
     pa.add(0.3 * dx, 15 * dx, 1000 * dx * dx, 1000, ParticleType::Fluid);
-    CellList cells;
-    cells.build(pa.x, pa.z, CellStencil::cellSize(kernel.radius()));
-    pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
-    CellStencil stencil;
-    stencil.build(pa.x, pa.z, pa.type, kernel.radius());
+    const CellStencil stencil = sortedStencil(pa, kernel.radius());
     int a = 0;
     while (!pa.isFluid(std::size_t(a)))
         ++a;
@@ -277,11 +274,7 @@ TEST(WallContact, ADropInTensionIsNotDrawnIntoTheWall) {
         for (int k = 0; k < 4; ++k)
             pa.add((i + 0.5) * dx, -(k + 0.5) * dx, 1000 * dx * dx, 1000, ParticleType::Wall);
     pa.add(10.2 * dx, -0.5 * dx + 0.8 * dx, 1000 * dx * dx, 833, ParticleType::Fluid);
-    CellList cells;
-    cells.build(pa.x, pa.z, CellStencil::cellSize(kernel.radius()));
-    pa.permute(std::vector<std::size_t>(cells.sorted().begin(), cells.sorted().end()));
-    CellStencil stencil;
-    stencil.build(pa.x, pa.z, pa.type, kernel.radius());
+    const CellStencil stencil = sortedStencil(pa, kernel.radius());
     updateFluidPressure(pa, prm.eos);
     std::size_t drop = 0;
     for (std::size_t i = 0; i < pa.size(); ++i)
