@@ -283,7 +283,8 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
             V sxA{}, szA{}, bxx{}, bxz{}, bzz{}, gsx{}, gsz{};
             V nearestA = splat<V>(farAway);
             // The smallest r^2 to a wall particle, for the wall contact, is tracked only where
-            // the stencil holds one: elsewhere (most of the water) no pair could change it.
+            // the stencil holds one: elsewhere (most of the water) no pair could change it,
+            // neither a's own nor a wall particle's visit (a's stencil would then hold it).
             auto visitPairs = [&](auto nearWall) __attribute__((always_inline)) {
                 constexpr bool trackWalls = decltype(nearWall)::value;
                 forEachLaterCandidateBlock<V>(
