@@ -326,8 +326,8 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                         accumulate(szA, sA * dz);
                         subtractFrom(sx + b0, sB * dx); // r_ba = -r_ab
                         subtractFrom(sz + b0, sB * dz);
-                        if constexpr (Gradient) { // fluid pairs only; b's sums as a's with r_ba
-                                                  // r_ba^T
+                        // (fluid pairs only; b's sums as a's, with r_ba r_ba^T)
+                        if constexpr (Gradient) {
                             const T FVB = F * fluidB * loadLanes<T>(volume + b0),
                                     FVA = F * (fluidA * volumeA);
                             const T dRho = loadLanes<T>(rhoS + b0) - rhoA;
