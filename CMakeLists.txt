@@ -31,9 +31,18 @@ if(NAMI_NATIVE)
     add_compile_options(-march=native)
     # The eight doubles of Lanes in one AVX-512 register where the CPU has them: split in
     # two halves they went through memory around the square root (a store-forwarding
-    # stall that cost a third of the density pass).
+    # stall that cost a third of the density pass). Only there: without AVX-512, Lanes
+    # are four doubles (one AVX register; src/nami/core/Lanes.hpp).
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_FLAGS -march=native)
+    check_cxx_source_compiles("
+      #ifndef __AVX512F__
+      #error no AVX-512
+      #endif
+      int main() { return 0; }" NAMI_NATIVE_HAS_AVX512)
+    unset(CMAKE_REQUIRED_FLAGS)
     check_cxx_compiler_flag(-mprefer-vector-width=512 NAMI_HAS_PREFER_512)
-    if(NAMI_HAS_PREFER_512)
+    if(NAMI_NATIVE_HAS_AVX512 AND NAMI_HAS_PREFER_512)
       add_compile_options(-mprefer-vector-width=512)
     endif()
   endif()

@@ -60,8 +60,10 @@ sed -i 's/^endTime .*/endTime 3;\nremoveStraySplash yes;/' "$over/system/control
 [ "$rc" = 0 ] && ok || bad "overWalls: exit code $rc (want 0): $(cat "$over/err")"
 n=$(grep -c '^Removed a stray splash particle at t = .*thrown over the walls' "$over/log")
 [ "$n" -ge 1 ] && ok || bad "overWalls: no removal line for splash over the walls"
-grep -q "^Ledger: 800 fluid particles at the start = $((800 - n)) in the domain + 0 overtopped + $n removed otherwise" "$over/log" \
-    && ok || bad "overWalls: ledger ($n removed): $(grep '^Ledger' "$over/log")"
+all=$(grep -c '^Removed a stray splash particle' "$over/log") # (and at times a drop in the air:
+# one, id 239 at t = 2.86 s, where the lanes are four doubles wide, not eight)
+grep -q "^Ledger: 800 fluid particles at the start = $((800 - all)) in the domain + 0 overtopped + $all removed otherwise" "$over/log" \
+    && ok || bad "overWalls: ledger ($all removed): $(grep '^Ledger' "$over/log")"
 # (a handful here: 5 to 11 as round-off moves the splash; warned about past 10)
 w=$(grep -c '^Warning: .* thrown over the walls and removed' "$over/err")
 [ "$w" = "$((n > 10 ? 1 : 0))" ] && ok || bad "overWalls: $w warnings for $n removed over the walls"

@@ -1,21 +1,33 @@
 #pragma once
-// Lanes: eight doubles computed as one (a GCC vector type: AVX-512 registers where the CPU
-// has them, two or four narrower ones otherwise), FloatLanes: eight floats (the
-// single-precision interaction passes: half the register width for the same pairs, and
-// cheaper square roots and divisions), and the few operations the pair loops need written
-// so that one generic body serves a lane vector and a plain double or float alike: the
-// pair terms and kernels are templates over the value type, so the scalar path (tails,
-// tiny particle sets, rare terms) and the vector path compute the same formulas.
+// Lanes: doubles computed as one, as many as one of the CPU's vector registers holds (a GCC
+// vector type: eight in an AVX-512 register, four in an AVX one, two in SSE2's), FloatLanes:
+// as many floats (the single-precision interaction passes: half the register width for the
+// same pairs, and cheaper square roots and divisions), and the few operations the pair loops
+// need written so that one generic body serves a lane vector and a plain double or float
+// alike: the pair terms and kernels are templates over the value type, so the scalar path
+// (tails, tiny particle sets, rare terms) and the vector path compute the same formulas.
 // Why not the compiler's own vectoriser: on the pair loops' short runs (20-60 candidates)
 // its scalar remainder loops and per-loop reductions took more time than the vector body
 // (measured: 1.3x over the scalar list where explicit lanes give about 2x).
+// Why one register, not a fixed eight: a vector type wider than the CPU's registers is
+// split by the compiler, and some of its operations (selects, comparisons, the square
+// root's lanes) fall back to one lane at a time through memory: eight-double lanes on an
+// AVX2 machine (no AVX-512) made the dam break 6-8x slower than four (bench/README.md,
+// sixteenth round). The lane count sets the order of the lane sums, so results differ to
+// round-off between machines of different vector widths (as they do with and without FMA).
 #include <cmath>
 #include <cstring>
 #include <type_traits>
 
 namespace nami {
 
+#if defined(__AVX512F__)
 constexpr int laneCount = 8;
+#elif defined(__AVX__)
+constexpr int laneCount = 4;
+#else
+constexpr int laneCount = 2; // (SSE2: every x86-64)
+#endif
 typedef double Lanes __attribute__((vector_size(laneCount * sizeof(double))));
 typedef long long LaneMask __attribute__((vector_size(laneCount * sizeof(long long))));
 // The same at any address of a double: for the loads and stores (a store through it may
@@ -24,10 +36,12 @@ typedef long long LaneMask __attribute__((vector_size(laneCount * sizeof(long lo
 typedef double UnalignedLanes
     __attribute__((vector_size(laneCount * sizeof(double)), aligned(alignof(double))));
 
-// Eight, not sixteen (one AVX-512 register): the runs of candidates are short (~20 at
-// h = 2 dx), and sixteen-lane blocks, more of their lanes empty, took 3 % longer on this
-// project's machine (dam break dx 0.02, one core: 4.62-4.78 s against 4.77-4.91 s).
-constexpr int floatLaneCount = 8;
+// As many floats as doubles (half a register), not a register's worth: the separations are
+// taken in double first (differenceLanes), one block of doubles per block of floats; and
+// the runs of candidates are short (~20 at h = 2 dx): sixteen-lane float blocks on AVX-512,
+// more of their lanes empty, took 3 % longer (dam break dx 0.02, one core: 4.62-4.78 s
+// against 4.77-4.91 s).
+constexpr int floatLaneCount = laneCount;
 typedef float FloatLanes __attribute__((vector_size(floatLaneCount * sizeof(float))));
 typedef int FloatLaneMask __attribute__((vector_size(floatLaneCount * sizeof(int))));
 typedef float UnalignedFloatLanes
@@ -186,8 +200,11 @@ inline double sumLanes(float x) {
     return x;
 }
 inline double sumLanes(FloatLanes x) { // (halves added, then their halves: a fixed tree)
-    x += __builtin_shufflevector(x, x, 4, 5, 6, 7, 0, 1, 2, 3);
-    x += __builtin_shufflevector(x, x, 2, 3, 0, 1, 2, 3, 0, 1);
+    for (int half = floatLaneCount / 2; half >= 2; half /= 2) {
+        const FloatLanes y = x;
+        for (int l = 0; l < half; ++l)
+            x[l] += y[l + half];
+    }
     return double(x[0]) + double(x[1]);
 }
 
