@@ -1,6 +1,6 @@
-// The cell stencil and its visits in blocks of lanes (eight doubles, or eight floats): every
-// pair within the search radius is among a particle's candidates exactly once, each
-// candidate is taken exactly once (weight 1); every pair is among exactly one of its two
+// The cell stencil and its visits in blocks of lanes (a vector register's worth of doubles, or as
+// many floats): every pair within the search radius is among a particle's candidates exactly once,
+// each candidate is taken exactly once (weight 1); every pair is among exactly one of its two
 // particles' later candidates, and the bands of one phase write to separate particles; the
 // vectorised passes, in double and in single precision, give the sums a plain loop over all
 // pairs gives (in double to round-off, in single to float precision), the same to the last
@@ -325,7 +325,7 @@ TEST(CellStencil, ParticleRangesAreTheThreadsStretches) {
     EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), n);
 }
 
-// The momentum and density passes (eight lanes at a time) against the same formulas summed
+// The momentum and density passes (a block of lanes at a time) against the same formulas summed
 // pair by pair over all particles in double: the paper's momentum equation and continuity,
 // Molteni-Colagrossi diffusion, artificial viscosity. S: the passes' precision; 'tolerance'
 // of the largest sum: round-off in double (1e-11), in single what float's 6e-8 a rounding

@@ -5,9 +5,9 @@
 // References: Monaghan (1992) cubic spline; Wendland (1995) C2, 2-D normalisation
 // 7/(4 pi h^2) as in Dehnen & Aly (2012); Morris (1996) quintic spline 7/(478 pi h^2).
 // Each is written once, branch-free, as a template over the value type (a double, Lanes:
-// eight of them, or FloatLanes: eight floats; core/Lanes.hpp), so the pair loops evaluate
-// it for a block of candidates at a time (the constants rounded to the lanes' precision);
-// beyond the support it reads exactly 0.
+// a vector register's worth of them, or FloatLanes: as many floats; core/Lanes.hpp), so the pair
+// loops evaluate it for a block of candidates at a time (the constants rounded to the lanes'
+// precision); beyond the support it reads exactly 0.
 #include "nami/core/Lanes.hpp"
 
 #include <algorithm>

@@ -51,8 +51,8 @@ public:
     // The candidates of particle i (itself among them).
     const Runs& runs(std::size_t i) const { return cellRuns_[std::size_t(cellOf_[i])]; }
     // The bands: band k holds the particles [bands()[k], bands()[k + 1]). Each band spans
-    // at least three lines and holds at least maxLaneCount (8) particles beyond its first
-    // two lines (so that the blocks of a band's later runs, which may read up to seven
+    // at least three lines and holds at least maxLaneCount (2-8) particles beyond its first
+    // two lines (so that the blocks of a band's later runs, which may read up to maxLaneCount - 1
     // particles past a run, stop short of the band after next), and about 1/64 of the particles
     // with something to sum (fluid, and walls with fluid in reach).
     const std::vector<int>& bands() const { return bands_; }
@@ -253,7 +253,7 @@ template <class V, class Body>
 }
 
 // Visits one particle's candidates in blocks of lanesIn<V> consecutive particles (V: Lanes,
-// eight doubles, or FloatLanes, eight floats): body(b0, weight) with weight a V:
+// a register's worth of doubles, or FloatLanes, as many floats): body(b0, weight) with weight a V:
 // candidates b0 .. b0 + lanesIn<V> - 1, weight 1 in the lanes to take, 0 in the others (a
 // run's last candidates are visited as the run's last full block, the part already visited
 // weighted 0). With fewer than lanesIn<V> particles in all, body(b, 1): one candidate,

@@ -2,9 +2,9 @@
 // The interaction passes over each particle's cell stencil (CellStencil: at most five runs
 // of consecutive particles), templated on the kernel, the momentum form and the optional
 // terms, so that the inner loops have no virtual call, look-up or branch on settings per
-// pair. The loops take eight consecutive candidates at a time (Lanes: contiguous loads,
-// one vector instruction for eight pairs), each lane summing its own share, the lanes
-// added in a fixed order at the end: the sums differ from a sequential loop's in round-off
+// pair. The loops take consecutive candidates a vector register's worth at a time (Lanes:
+// contiguous loads, one vector instruction for 4 or 8 pairs), each lane summing its own share, the
+// lanes added in a fixed order at the end: the sums differ from a sequential loop's in round-off
 // only, and do not depend on the thread count. A candidate beyond the kernel's support
 // adds exactly 0 (W and its gradient vanish there), and so does the particle itself (its
 // r_ab = 0, v_ab = 0, rho_b - rho_a = 0); terms between fluid particles only carry the
