@@ -17,6 +17,13 @@ for field in "NamiSPH " "Case      : " "Date      : " "Threads   : " "Particles 
              "artificialViscosity alpha" "densityDiffusion delta" "maxCourant" "writeInterval"; do
     head -12 log.normal | grep -q -- "$field" && ok || bad "header lacks '$field'"
 done
+# The pair loops' lanes never wider than the CPU's registers (eight doubles on a CPU without
+# AVX-512 ran one lane at a time: 4.3x slower; bench/README, sixteenth round).
+lanes=$(sed -n 's/^Threads   : [0-9]*, pair loops \([0-9]*\) doubles a block (.*)$/\1/p' log.normal)
+widest=4; grep -qw avx512f /proc/cpuinfo && widest=8
+grep -qw avx /proc/cpuinfo || widest=2
+[ -n "$lanes" ] && [ "$lanes" -ge 2 ] && [ "$lanes" -le "$widest" ] && ok \
+    || bad "pair loops' lanes '$lanes' (want 2 to $widest on this CPU): $(grep '^Threads' log.normal)"
 line=$(grep -m1 '^Time = ' log.normal)
 for field in " / 1 s (" "%)" "step " "dt " "vmax " "steps/s" "particle-steps/s" "elapsed 00:" "left 00:"; do
     [[ "$line" == *"$field"* ]] && ok || bad "progress line lacks '$field': $line"

@@ -23,10 +23,13 @@ namespace nami {
 
 #if defined(__AVX512F__)
 constexpr int laneCount = 8;
+constexpr const char* laneInstructionSet = "AVX-512";
 #elif defined(__AVX__)
 constexpr int laneCount = 4;
+constexpr const char* laneInstructionSet = "AVX";
 #else
 constexpr int laneCount = 2; // (SSE2: every x86-64)
+constexpr const char* laneInstructionSet = "SSE2";
 #endif
 typedef double Lanes __attribute__((vector_size(laneCount * sizeof(double))));
 typedef long long LaneMask __attribute__((vector_size(laneCount * sizeof(long long))));

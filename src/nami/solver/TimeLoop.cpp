@@ -1,6 +1,7 @@
 #include "nami/solver/TimeLoop.hpp"
 
 #include "nami/core/InputError.hpp"
+#include "nami/core/Lanes.hpp"
 #include "nami/core/MemoryPolicy.hpp"
 #include "nami/core/TimeDirectories.hpp"
 #include "nami/core/Version.hpp"
@@ -239,8 +240,11 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     std::size_t nAll = sim.particles().size();
     if (!quiet) {
         std::printf("NamiSPH %s  waveSPH\n", version().c_str());
-        std::printf("Case      : %s\nDate      : %s\nThreads   : %d\n", caseDir.c_str(),
-                    nowString().c_str(), omp_get_max_threads());
+        // (the lanes: speed differs 2x and results to round-off between vector widths)
+        std::printf("Case      : %s\nDate      : %s\nThreads   : %d, pair loops %d doubles a "
+                    "block (%s)\n",
+                    caseDir.c_str(), nowString().c_str(), omp_get_max_threads(), laneCount,
+                    laneInstructionSet);
         std::printf("Particles : %zu (%zu fluid, %zu wall), dx %g m\n", nAll, nFluid,
                     nAll - nFluid, s.dx);
         std::printf("Fluid     : rho0 %g, c0 %g m/s, gamma %g, g (%g %g)\n", fluid.rho0, fluid.c0,
