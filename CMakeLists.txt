@@ -71,12 +71,9 @@ if(NOT NAMI_PGO STREQUAL "off")
     message(FATAL_ERROR "NAMI_PGO must be off, generate or use, not '${NAMI_PGO}'")
   endif()
 endif()
-# (GCC notes that a 64-byte vector type passes differently without AVX-512; all of this
-# build is compiled alike.)
-check_cxx_compiler_flag(-Wno-psabi NAMI_HAS_NO_PSABI)
-if(NAMI_HAS_NO_PSABI)
-  add_compile_options(-Wno-psabi)
-endif()
+# (No -Wno-psabi: GCC's note that a vector type is wider than the target's registers
+# ("AVX512F vector return without AVX512F enabled") is the one sign of lanes the CPU
+# runs a lane at a time; bench/README.md, sixteenth round.)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
