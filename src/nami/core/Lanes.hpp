@@ -10,10 +10,10 @@
 // its scalar remainder loops and per-loop reductions took more time than the vector body
 // (measured: 1.3x over the scalar list where explicit lanes give about 2x).
 // Why one register, not a fixed eight: a vector type wider than the CPU's registers is
-// split by the compiler, and some of its operations (selects, comparisons, the square
-// root's lanes) fall back to one lane at a time through memory: eight-double lanes on an
-// AVX2 machine (no AVX-512) made the dam break 6-8x slower than four (bench/README.md,
-// sixteenth round). The lane count sets the order of the lane sums, so results differ to
+// split by the compiler, and some of its operations (the selects and the comparisons that
+// feed them) fall back to one lane at a time through memory: eight-double lanes on an AVX2
+// machine (no AVX-512) made the dam break 4.3x slower than four (bench/README.md, sixteenth
+// round). The lane count sets the order of the lane sums, so results differ to
 // round-off between machines of different vector widths (as they do with and without FMA).
 #include <cmath>
 #include <cstring>
