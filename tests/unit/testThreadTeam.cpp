@@ -1,12 +1,13 @@
 // ThreadTeam: every thread index once per run at OpenMP's thread count, a barrier that
 // holds every thread until all arrived, nested runs alone, exceptions carried to the
-// caller, reductions in thread order.
+// caller, reductions in thread order, and waits that sleep instead of holding the core.
 #include "nami/core/ThreadTeam.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <omp.h>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,12 @@ struct ThreadCount {
     explicit ThreadCount(int threads) { omp_set_num_threads(threads); }
     ~ThreadCount() { omp_set_num_threads(before); }
 };
+// CPU seconds the calling thread has used.
+double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 } // namespace
 
 TEST(ThreadTeam, EachThreadOnceAtTheSetCount) {
@@ -101,4 +108,41 @@ TEST(ThreadTeam, ReductionsCombineInThreadOrder) {
     threadLoop(1000, [&](long i) { ++visits[std::size_t(i)]; });
     for (const int v : visits)
         ASSERT_EQ(v, 1);
+}
+
+// A thread that waits long (here 0.1 s for a thread that is busy elsewhere) spins a while
+// and then sleeps: it must not hold its core (which, with another run on the machine, the
+// thread it waits for may need), at a barrier, at the end of a run, or between runs. Each
+// wait's CPU time must stay under a fifth of the time it waited (spinning or yielding
+// through it, it would use all of it).
+TEST(ThreadTeam, LongWaitsSleepInsteadOfHoldingTheCore) {
+    const ThreadCount count(2);
+    ThreadTeam& team = ThreadTeam::shared();
+    const auto busyElsewhere = std::chrono::milliseconds(100);
+    for (const int late : {0, 1}) { // the barrier: the other thread waits for 'late'
+        std::atomic<double> waitCpu{-1};
+        team.run([&](int t, int) {
+            const double before = threadCpuSeconds();
+            if (t == late) std::this_thread::sleep_for(busyElsewhere);
+            team.barrier();
+            if (t != late) waitCpu = threadCpuSeconds() - before;
+        });
+        EXPECT_LT(waitCpu.load(), 0.02) << "the barrier's wait for thread " << late;
+    }
+    // The end of a run: the caller (thread 0) waits for thread 1 to finish.
+    const double before = threadCpuSeconds();
+    team.run([&](int t, int) {
+        if (t == 1) std::this_thread::sleep_for(busyElsewhere);
+    });
+    EXPECT_LT(threadCpuSeconds() - before, 0.02) << "the end of the run";
+    // Between runs: the worker waits while the caller does serial work.
+    std::atomic<double> workerCpu{-1};
+    team.run([&](int t, int) {
+        if (t == 1) workerCpu = threadCpuSeconds();
+    });
+    std::this_thread::sleep_for(busyElsewhere);
+    team.run([&](int t, int) {
+        if (t == 1) workerCpu = threadCpuSeconds() - workerCpu;
+    });
+    EXPECT_LT(workerCpu.load(), 0.02) << "the worker between runs";
 }

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <omp.h>
 #ifdef __linux__
+#include <climits>
+#include <linux/futex.h>
 #include <sched.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 #endif
 
 namespace nami {
@@ -27,6 +31,26 @@ int usableCores() {
 }
 } // namespace
 
+namespace waiting {
+void sleepUnless(int seen) {
+#ifdef __linux__
+    // (returns at once if 'posted' no longer reads 'seen', or on a signal: the wait loops)
+    syscall(SYS_futex, reinterpret_cast<int*>(&posted), FUTEX_WAIT_PRIVATE, seen, nullptr, nullptr,
+            0);
+#else
+    (void)seen;
+    std::this_thread::yield();
+#endif
+}
+void wakeAll() {
+    posted.fetch_add(1, std::memory_order_release);
+#ifdef __linux__
+    syscall(SYS_futex, reinterpret_cast<int*>(&posted), FUTEX_WAKE_PRIVATE, INT_MAX, nullptr,
+            nullptr, 0);
+#endif
+}
+} // namespace waiting
+
 ThreadTeam& ThreadTeam::shared() {
     static ThreadTeam team;
     return team;
@@ -43,12 +67,9 @@ ThreadTeam::~ThreadTeam() {
 // Stops the workers, then starts threads - 1 new ones.
 void ThreadTeam::resize(int threads) {
     if (!workers_.empty()) {
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            stop_ = true;
-            generation_.fetch_add(1);
-        }
-        wake_.notify_all();
+        stop_ = true;
+        generation_.fetch_add(1, std::memory_order_release);
+        wakeSleepers();
         for (std::thread& w : workers_)
             w.join();
         workers_.clear();
@@ -77,17 +98,15 @@ void ThreadTeam::runJob(Job job, void* body) {
     } release{busy_};
     if (threads != threads_) {
         resize(threads);
-        spinsBeforeYield.store(threads > usableCores() ? 0 : 1000);
+        usableCores_ = usableCores();
+        adaptSpins();
+    } else if (++runsSinceProbe_ >= 64) {
+        adaptSpins();
     }
     job_ = job, body_ = body;
     finished_.store(0, std::memory_order_relaxed);
-    // (seq_cst, as is the sleepers' count below: either this run sees a worker that went
-    // to sleep, or that worker sees this run's generation before it sleeps)
-    generation_.fetch_add(1);
-    if (sleepers_.load() > 0) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        wake_.notify_all();
-    }
+    generation_.fetch_add(1, std::memory_order_release);
+    wakeSleepers();
     try {
         const RunningIn running(threads);
         job(body, 0, threads);
@@ -104,23 +123,27 @@ void ThreadTeam::runJob(Job job, void* body) {
         }
 }
 
+// At most every 20 ms (a step of a small case is ~1 ms, of some 20 runs): the caller's
+// share of time queued for a core since the last look tells whether the cores are shared.
+void ThreadTeam::adaptSpins() {
+    runsSinceProbe_ = 0;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - probedAt_ >= std::chrono::milliseconds(20)) {
+        probedAt_ = now;
+        coresShared_ = queueDelay_.sinceLastCall() > 0.05;
+    }
+    spinsBeforeSleep.store(threads_ > usableCores_ ? 0
+                           : coresShared_          ? 200
+                                                   : 20000,
+                           std::memory_order_relaxed);
+}
+
 void ThreadTeam::work(int t, unsigned seen) {
     for (;;) {
         // Spin a while (the next section of a step follows within microseconds), then
         // sleep (the master is writing output, or the run is over).
-        const int spinning = 20 * spinsBeforeYield.load(std::memory_order_relaxed);
-        for (int spins = 0; generation_.load(std::memory_order_acquire) == seen; ++spins) {
-            if (spins < spinning) {
-                spinPause();
-            } else if (spins < spinning + 2000) {
-                std::this_thread::yield();
-            } else {
-                std::unique_lock<std::mutex> lock(mutex_);
-                sleepers_.fetch_add(1);
-                wake_.wait(lock, [&] { return generation_.load() != seen; });
-                sleepers_.fetch_sub(1);
-            }
-        }
+        spinUntil([&] { return generation_.load(std::memory_order_acquire) != seen; },
+                  2 * spinsBeforeSleep.load(std::memory_order_relaxed));
         seen = generation_.load(std::memory_order_acquire);
         if (stop_) return;
         try {
@@ -130,6 +153,7 @@ void ThreadTeam::work(int t, unsigned seen) {
             errors_[std::size_t(t)] = std::current_exception();
         }
         finished_.fetch_add(1, std::memory_order_release);
+        wakeSleepers();
     }
 }
 
@@ -139,6 +163,7 @@ void ThreadTeam::barrier() {
     if (arrived_.fetch_add(1, std::memory_order_acq_rel) == threads_ - 1) {
         arrived_.store(0, std::memory_order_relaxed);
         barrierGeneration_.store(generation + 1, std::memory_order_release);
+        wakeSleepers();
         return;
     }
     spinUntil([&] { return barrierGeneration_.load(std::memory_order_acquire) != generation; });

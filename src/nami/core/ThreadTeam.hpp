@@ -1,6 +1,7 @@
 #pragma once
 // ThreadTeam: the solver's threads, kept waiting for work by spinning between the parallel
-// sections of a step, and the loops the solver runs on them (threadLoop, reduceOverThreads).
+// sections of a step (asleep once a wait outlasts its spins: spinUntil), and the loops the
+// solver runs on them (threadLoop, reduceOverThreads).
 // Why not OpenMP's own regions: on this project's VM (a PVM guest, where a system call
 // costs 1-2 us) libgomp enters the kernel (futex) at every region's start and every
 // barrier, even with its threads spinning: an empty region took 3.3 us and a barrier 1.6
@@ -10,11 +11,12 @@
 // on one. On this team the run takes ~10 % less on two threads (bench/README.md).
 // The team's size follows OpenMP's setting (omp_get_max_threads(): OMP_NUM_THREADS,
 // omp_set_num_threads), read at each run(), so a change between runs takes effect.
+#include "nami/core/RunQueueDelay.hpp"
+
 #include <atomic>
-#include <condition_variable>
+#include <chrono>
 #include <cstddef>
 #include <exception>
-#include <mutex>
 #include <thread>
 #include <type_traits>
 #include <vector>
@@ -48,21 +50,24 @@ private:
     void runJob(Job job, void* body);
     void resize(int threads);
     void work(int t, unsigned seen); // a worker's loop, from generation 'seen' on
+    void adaptSpins();               // spinsBeforeSleep for the cores' present use
 
     std::vector<std::thread> workers_;
     int threads_ = 1;                     // of the current run: workers_.size() + 1
     std::atomic<bool> busy_{false};       // a run in progress
     std::atomic<unsigned> generation_{0}; // one more at each run (and at the workers' stop)
     std::atomic<int> finished_{0};        // workers done with the current run
-    std::atomic<int> sleepers_{0};        // workers asleep on wake_
     std::atomic<int> arrived_{0};         // at the current barrier
     std::atomic<unsigned> barrierGeneration_{0};
     bool stop_ = false;
     Job job_ = nullptr;
     void* body_ = nullptr;
     std::vector<std::exception_ptr> errors_; // per thread
-    std::mutex mutex_;
-    std::condition_variable wake_;
+    int usableCores_ = 1;                    // at the last resize
+    bool coresShared_ = false;               // the caller queued for its core lately
+    unsigned runsSinceProbe_ = 0;
+    std::chrono::steady_clock::time_point probedAt_{};
+    RunQueueDelay queueDelay_; // the caller's (the thread that runs the team)
 };
 
 // One turn of a spin-wait (tells the core it spins: the other hardware thread or, under a
@@ -72,19 +77,53 @@ inline void spinPause() {
     _mm_pause();
 #endif
 }
-// How many turns a wait spins before it yields the core to others: none when the team has
-// more threads than the cores the process may use (a spinning thread would hold the core
-// that the thread it waits for needs: the dam break on 4 threads on 2 cores took 43.6 s so,
-// against 5.0 s on one, 4.1 s yielding); set when the team is resized.
-inline std::atomic<int> spinsBeforeYield{1000};
-// Spins a while, then yields the core, until done().
-template <class Done> inline void spinUntil(Done&& done) {
-    const int spins = spinsBeforeYield.load(std::memory_order_relaxed);
-    for (int turn = 0; !done(); ++turn)
-        if (turn < spins)
+// How many turns a wait spins before it goes to sleep (set by the team, adaptSpins):
+// ~0.6 ms of spinning (20,000 pauses of ~30 ns) while the team has its cores to itself; 200
+// turns (~6 us) while its caller queues for a core more than 5 % of the time (other work
+// shares the cores: a spinning thread holds the core that the thread it waits for, or the
+// other work, needs); none when the team has more threads than the cores the process may
+// use (the dam break on 4 threads on 2 cores took 43.6 s spinning, against 5.0 s on one).
+// Dam break dx 0.02, two runs of 2 threads at once on 2 cores: 136 s each with 20,000
+// turns, 27 s with 2,000, 14.8 s with 300, 14.5 s with none; one such run alone 5.7, 6.8,
+// 7.3, 7.9 s (bench/README.md, bench/sharedCores).
+inline std::atomic<int> spinsBeforeSleep{20000};
+
+// Sleeping waits: a wait that has spun its turns sleeps (Linux: a futex) until an event it
+// may be waiting for is posted (wakeSleepers). Asleep, it frees its core, and the kernel
+// then moves a thread that was queued behind another process's onto it: with two runs at
+// once on two cores, a thread spinning (or yielding, which leaves the core busy) while the
+// thread it waits for sat queued behind the other run's made each run several times slower
+// than the two one after the other (bench/README.md). Uncontended, a wait seldom spins
+// its turns out, and the event's poster pays a fence and a load.
+namespace waiting {
+inline std::atomic<int> sleepers{0}; // waits asleep or about to be
+inline std::atomic<int> posted{0};   // events posted while some wait slept: the futex word
+void sleepUnless(int seen);          // asleep while 'posted' still reads 'seen'
+void wakeAll();                      // one more posted, the sleepers woken
+} // namespace waiting
+// After a store that may end a wait (release), so that a wait gone to sleep wakes.
+inline void wakeSleepers() {
+    std::atomic_thread_fence(std::memory_order_seq_cst);
+    if (waiting::sleepers.load(std::memory_order_relaxed) > 0) waiting::wakeAll();
+}
+// Spins a while, then sleeps until woken, until done().
+template <class Done> inline void spinUntil(Done&& done, int spins) {
+    for (int turn = 0; !done(); ++turn) {
+        if (turn < spins) {
             spinPause();
-        else
-            std::this_thread::yield();
+            continue;
+        }
+        waiting::sleepers.fetch_add(1, std::memory_order_relaxed);
+        // (either this wait's done() below sees the store that ends it, or its poster's
+        // wakeSleepers sees this sleeper: a fence on each side)
+        std::atomic_thread_fence(std::memory_order_seq_cst);
+        const int seen = waiting::posted.load(std::memory_order_acquire);
+        if (!done()) waiting::sleepUnless(seen);
+        waiting::sleepers.fetch_sub(1, std::memory_order_relaxed);
+    }
+}
+template <class Done> inline void spinUntil(Done&& done) {
+    spinUntil(done, spinsBeforeSleep.load(std::memory_order_relaxed));
 }
 
 // The part [begin, end) of [0, n) thread t of 'threads' takes: equal consecutive chunks.

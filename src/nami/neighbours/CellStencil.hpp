@@ -139,6 +139,7 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
         for (int i = bands[std::size_t(k)]; i < bands[std::size_t(k) + 1]; ++i)
             visit(i);
         done[std::size_t(k)].store(true, std::memory_order_release);
+        wakeSleepers();
     };
     auto waitFor = [&](int k) {
         if (k < count)
