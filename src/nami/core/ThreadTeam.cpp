@@ -132,6 +132,7 @@ void ThreadTeam::adaptSpins() {
         probedAt_ = now;
         coresShared_ = queueDelay_.sinceLastCall() > 0.05;
     }
+    yieldsBeforeSleep.store(threads_ > usableCores_ ? 1000 : 0, std::memory_order_relaxed);
     spinsBeforeSleep.store(threads_ > usableCores_ ? 0
                            : coresShared_          ? 200
                                                    : 20000,

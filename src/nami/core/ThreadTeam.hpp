@@ -77,16 +77,20 @@ inline void spinPause() {
     _mm_pause();
 #endif
 }
-// How many turns a wait spins before it goes to sleep (set by the team, adaptSpins):
-// ~0.6 ms of spinning (20,000 pauses of ~30 ns) while the team has its cores to itself; 200
-// turns (~6 us) while its caller queues for a core more than 5 % of the time (other work
-// shares the cores: a spinning thread holds the core that the thread it waits for, or the
-// other work, needs); none when the team has more threads than the cores the process may
-// use (the dam break on 4 threads on 2 cores took 43.6 s spinning, against 5.0 s on one).
+// How many turns a wait spins, then yields the core, before it goes to sleep (set by the
+// team, adaptSpins): ~0.6 ms of spinning (20,000 pauses of ~30 ns) while the team has its
+// cores to itself; 200 turns (~6 us) while its caller queues for a core more than 5 % of
+// the time (other work shares the cores: a spinning thread holds the core that the thread
+// it waits for, or the other work, needs); with more threads than the cores the process
+// may use, no spin and 1,000 yields (the thread waited for is then likely queued on the
+// same core: the dam break on 4 threads on 2 cores took 43.6 s spinning, 5.0 s on one
+// thread; sleeping at once 10.3-11.4 s, after 1,000 yields 6.7-7.9 s, yielding for ever
+// 7.1-8.9 s).
 // Dam break dx 0.02, two runs of 2 threads at once on 2 cores: 136 s each with 20,000
 // turns, 27 s with 2,000, 14.8 s with 300, 14.5 s with none; one such run alone 5.7, 6.8,
 // 7.3, 7.9 s (bench/README.md, bench/sharedCores).
 inline std::atomic<int> spinsBeforeSleep{20000};
+inline std::atomic<int> yieldsBeforeSleep{0};
 
 // Sleeping waits: a wait that has spun its turns sleeps (Linux: a futex) until an event it
 // may be waiting for is posted (wakeSleepers). Asleep, it frees its core, and the kernel
@@ -108,9 +112,14 @@ inline void wakeSleepers() {
 }
 // Spins a while, then sleeps until woken, until done().
 template <class Done> inline void spinUntil(Done&& done, int spins) {
+    const int yields = spins + yieldsBeforeSleep.load(std::memory_order_relaxed);
     for (int turn = 0; !done(); ++turn) {
         if (turn < spins) {
             spinPause();
+            continue;
+        }
+        if (turn < yields) {
+            std::this_thread::yield();
             continue;
         }
         waiting::sleepers.fetch_add(1, std::memory_order_relaxed);
