@@ -81,7 +81,10 @@ SurfaceGauges::elevations(const Particles& pa,
     const auto& cs = cells.cellStart();
     const auto& sorted = cells.sorted();
 
-    auto phi = [&](double px, double pz) {
+    // (Most candidates of the 3 x 3 cells lie beyond the kernel: their squared distance
+    // passes them over before the square root.)
+    const double radius2 = radius * radius;
+    auto phiWith = [&](const auto& kernel, double px, double pz) {
         int ix, iz;
         cells.cellCoords(px, pz, ix, iz);
         double sum = 0;
@@ -90,12 +93,15 @@ SurfaceGauges::elevations(const Particles& pa,
                 const int c = cells.cellIndex(jx, jz);
                 for (int k = cs[c]; k < cs[c + 1]; ++k) {
                     const int j = sorted[k];
-                    const double r = std::hypot(px - fx[j], pz - fz[j]);
-                    if (r < radius)
-                        sum += fv[j] * std::visit([r](const auto& kk) { return kk.W(r); }, kernel_);
+                    const double dx = px - fx[j], dz = pz - fz[j];
+                    const double r2 = dx * dx + dz * dz;
+                    if (r2 < radius2) sum += fv[j] * kernel.W(std::sqrt(r2));
                 }
             }
         return sum;
+    };
+    auto phi = [&](double px, double pz) {
+        return std::visit([&](const auto& kernel) { return phiWith(kernel, px, pz); }, kernel_);
     };
 
     const double thr = settings_.threshold;
