@@ -110,7 +110,8 @@ inline void wakeSleepers() {
     std::atomic_thread_fence(std::memory_order_seq_cst);
     if (waiting::sleepers.load(std::memory_order_relaxed) > 0) waiting::wakeAll();
 }
-// Spins a while, then sleeps until woken, until done().
+// Until done(): spins its turns, then yields its turns (a team with more threads than
+// cores), then sleeps until woken, as often as it takes.
 template <class Done> inline void spinUntil(Done&& done, int spins) {
     const int yields = spins + yieldsBeforeSleep.load(std::memory_order_relaxed);
     for (int turn = 0; !done(); ++turn) {
