@@ -141,8 +141,9 @@ void ThreadTeam::adaptSpins() {
 
 void ThreadTeam::work(int t, unsigned seen) {
     for (;;) {
-        // Spin a while (the next section of a step follows within microseconds), then
-        // sleep (the master is writing output, or the run is over).
+        // Spin a while (the next section of a step follows within microseconds; twice a
+        // wait's turns, as the caller may run a short serial loop in between), then sleep
+        // (the master is writing output, or the run is over).
         spinUntil([&] { return generation_.load(std::memory_order_acquire) != seen; },
                   2 * spinsBeforeSleep.load(std::memory_order_relaxed));
         seen = generation_.load(std::memory_order_acquire);
