@@ -23,16 +23,19 @@
 using namespace nami;
 
 namespace {
-// n particles scattered over w x hgt (some of them wall particles), sorted into the
-// stencil's cell order for search radius 'radius'.
-Particles scattered(int n, double w, double hgt, double radius, unsigned seed) {
+// n particles scattered over w x hgt (some of them wall particles: one in five, or with
+// wallsBelow >= 0 those below z = wallsBelow, a bed), sorted into the stencil's cell order
+// for search radius 'radius'.
+Particles scattered(int n, double w, double hgt, double radius, unsigned seed,
+                    double wallsBelow = -1) {
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> ux(0, w), uz(0, hgt), u(-1, 1);
     Particles pa;
     for (int i = 0; i < n; ++i) {
-        const bool wall = i % 5 == 0;
-        pa.add(ux(random), uz(random), 1000 * 0.01 * 0.01 * (1 + 0.1 * u(random)),
-               1000 * (1 + 0.01 * u(random)), wall ? ParticleType::Wall : ParticleType::Fluid);
+        const double x = ux(random), z = uz(random);
+        const bool wall = wallsBelow >= 0 ? z < wallsBelow : i % 5 == 0;
+        pa.add(x, z, 1000 * 0.01 * 0.01 * (1 + 0.1 * u(random)), 1000 * (1 + 0.01 * u(random)),
+               wall ? ParticleType::Wall : ParticleType::Fluid);
         pa.vx.back() = u(random), pa.vz.back() = u(random);
     }
     CellList cells;
@@ -330,10 +333,12 @@ TEST(CellStencil, ParticleRangesAreTheThreadsStretches) {
 // Molteni-Colagrossi diffusion, artificial viscosity. S: the passes' precision; 'tolerance'
 // of the largest sum: round-off in double (1e-11), in single what float's 6e-8 a rounding
 // makes of some ten operations a term over some sixty terms (~5e-6: 1e-5).
-template <class S> void checkPassesEqualAPlainSum(double tolerance) {
+// wallsBelow: as in scattered() (a bed of wall particles, where a wall particle's blocks of
+// wall candidates are passed over).
+template <class S> void checkPassesEqualAPlainSum(double tolerance, double wallsBelow = -1) {
     const double dx = 0.01, c0 = 20;
     const WendlandC2 kernel(2 * dx);
-    const Particles start = scattered(600, 0.3, 0.2, kernel.radius() * 1.1, 5u);
+    const Particles start = scattered(600, 0.3, 0.2, kernel.radius() * 1.1, 5u, wallsBelow);
     Particles pa = start;
     InteractionParams prm;
     prm.eos = TaitEos(1000, c0, 7);
@@ -395,6 +400,50 @@ template <class S> void checkPassesEqualAPlainSum(double tolerance) {
 TEST(CellStencil, PassesEqualAPlainSumOverAllPairs) {
     checkPassesEqualAPlainSum<double>(1e-11);
     checkPassesEqualAPlainSum<float>(1e-5);
+    checkPassesEqualAPlainSum<double>(1e-11, 0.05);
+    checkPassesEqualAPlainSum<float>(1e-5, 0.05);
+}
+
+// The wall particles' pressures (updateWallPressure, a block of lanes at a time, the blocks
+// with no fluid passed over) against Adami et al.'s sum over all fluid particles: a bed of
+// wall particles under scattered water, and walls scattered among it.
+TEST(CellStencil, WallPressureEqualsAPlainSumOverTheFluid) {
+    for (const double wallsBelow : {0.05, -1.0}) {
+        ScatteredWater water(600, 0.3, 0.2, 31u, 0.0);
+        if (wallsBelow >= 0) {
+            water.pa = scattered(600, 0.3, 0.2, water.kernel.radius() * 1.1, 31u, wallsBelow);
+            water.stencil.build(water.pa.x, water.pa.z, water.pa.type, water.kernel.radius() * 1.1);
+            updateFluidPressure(water.pa, water.prm.eos);
+        }
+        Particles& pa = water.pa;
+        const Particles before = pa;
+        std::vector<double> scratch;
+        updateWallPressure(pa, water.stencil, water.kernel, water.prm, 0.0, scratch);
+        double worst = 0, scale = 0;
+        int walls = 0, pushing = 0;
+        for (std::size_t w = 0; w < pa.size(); ++w) {
+            if (pa.isFluid(w)) continue;
+            double sumW = 0, sumP = 0, sumRz = 0, sumRx = 0;
+            for (std::size_t f = 0; f < pa.size(); ++f) {
+                if (!before.isFluid(f)) continue;
+                const double rx = pa.x[w] - pa.x[f], rz = pa.z[w] - pa.z[f];
+                const double W = water.kernel.W(std::hypot(rx, rz));
+                sumW += W, sumP += before.p[f] * W;
+                sumRx += before.rho[f] * rx * W, sumRz += before.rho[f] * rz * W;
+            }
+            const double p =
+                sumW > 0
+                    ? std::max(0.0, (sumP + water.prm.g.x * sumRx + water.prm.g.z * sumRz) / sumW)
+                    : 0.0;
+            worst = std::max(worst, std::abs(p - pa.p[w]));
+            scale = std::max(scale, std::abs(p));
+            ++walls, pushing += p > 0;
+        }
+        std::printf("wall pressure (%s): %d wall particles, %d pushing, %.2e of %.2e Pa\n",
+                    wallsBelow >= 0 ? "a bed" : "scattered", walls, pushing, worst, scale);
+        EXPECT_GT(pushing, walls / 4); // (a test of something: most walls see water)
+        EXPECT_LT(worst, 1e-11 * scale);
+    }
 }
 
 // Monaghan's momentum form, and the renormalised density gradient summed in the same pass

@@ -50,12 +50,13 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
         cellHasWall_[std::size_t(c)] = all > fluid;
     });
     cellOf_.resize(std::size_t(n)), fluid_.resize(std::size_t(n)),
-        fluidSingle_.resize(std::size_t(n));
+        fluidSingle_.resize(std::size_t(n)), fluidFlag_.resize(std::size_t(n));
     threadLoop(n, [&](long i) {
         const std::size_t k = std::size_t(i);
         cellOf_[k] = cells.cellOf(x[k], z[k]);
         fluid_[k] = type[k] == 0 ? 1.0 : 0.0;
         fluidSingle_[k] = float(fluid_[k]);
+        fluidFlag_[k] = type[k] == 0;
     });
     const bool disordered = reduceOverThreads<bool>(
         [&](int t, int threads) {

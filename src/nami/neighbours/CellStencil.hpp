@@ -24,6 +24,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -79,6 +81,8 @@ public:
     // 1 for a fluid particle, 0 for a wall's, per particle: the loops' weight for the
     // terms between fluid particles only (no branch on the type per candidate).
     const double* fluidWeight() const { return fluid_.data(); }
+    // 1 for a fluid particle, 0 for a wall's, one byte each (noFluidAmong below).
+    const std::uint8_t* fluidFlags() const { return fluidFlag_.data(); }
     // The same as S (double or float: the passes' precision).
     template <class S> const S* fluidWeightAs() const {
         if constexpr (std::is_same_v<S, float>)
@@ -94,6 +98,7 @@ public:
         std::vector<char>().swap(cellHasWall_);
         std::vector<double>().swap(fluid_);
         std::vector<float>().swap(fluidSingle_);
+        std::vector<std::uint8_t>().swap(fluidFlag_);
         std::vector<int>().swap(bands_);
         std::vector<double>().swap(bandWorkBefore_);
         std::vector<int>().swap(countBefore_);
@@ -105,6 +110,7 @@ private:
     std::vector<char> cellHasFluid_, cellHasWall_;
     std::vector<double> fluid_;
     std::vector<float> fluidSingle_;
+    std::vector<std::uint8_t> fluidFlag_; // 1 for a fluid particle, 0 for a wall's
     std::vector<int> bands_;
     std::vector<double> bandWorkBefore_;
     std::vector<int> countBefore_; // the builds' scratch, kept for the next build
@@ -303,6 +309,33 @@ template <class V = Lanes, class Body>
         }
         body(n - L, lanesBetween<V>(n - L, b0, j1));
     }
+}
+// Whether none of the L particles whose fluidFlags() start at 'flags' is fluid: a block of a
+// wall particle's candidates that adds nothing the passes keep. One load and a test, against
+// the block's arithmetic: walls are ~30 % of a tank's particles, most in cells of their own.
+template <int L> inline bool noFluidAmong(const std::uint8_t* flags) {
+    static_assert(L == 1 || L == 2 || L == 4 || L == 8, "a block of 1, 2, 4 or 8 lanes");
+    using Word = std::conditional_t<
+        L == 1, std::uint8_t,
+        std::conditional_t<L == 2, std::uint16_t,
+                           std::conditional_t<L == 4, std::uint32_t, std::uint64_t>>>;
+    Word word;
+    std::memcpy(&word, flags, sizeof word);
+    return word == 0;
+}
+// forEachLaterCandidateBlock, for a wall particle (FromWall) passing over the blocks with no
+// fluid particle: their pairs add only to wall particles' sums, which the passes drop.
+template <class V, bool FromWall, class Body>
+[[gnu::always_inline]] inline void forEachLaterBlockOf(const CellStencil::Runs& runs, int a, int n,
+                                                       const std::uint8_t* fluidFlags,
+                                                       Body&& body) {
+    if constexpr (FromWall)
+        forEachLaterCandidateBlock<V>(
+            runs, a, n, [&](int b0, auto weight) __attribute__((always_inline)) {
+                if (!noFluidAmong<lanesIn<decltype(weight)>>(fluidFlags + b0)) body(b0, weight);
+            });
+    else
+        forEachLaterCandidateBlock<V>(runs, a, n, body);
 }
 // v added to (subtracted from) the sums at p[0 .. lanes), or at p[0] for a scalar; p of
 // v's scalar type.

@@ -31,7 +31,7 @@ struct InteractionParams {
     TaitEos eos;
     Vec2 g{0, -9.81};
     double alpha = 0, beta = 0;
-    double diffusion = 0; // delta h c0, 0 = off
+    double diffusion = 0;                          // delta h c0, 0 = off
     double contactRadius = 0, contactStrength = 0; // wall contact r0 [m], c0^2/r0; 0 = off
 };
 
@@ -62,6 +62,7 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
     const double* __restrict p = pa.p.data(), * __restrict rho = pa.rho.data();
     const int* __restrict type = pa.type.data();
     const double* __restrict fluid = cells.fluidWeight();
+    const std::uint8_t* __restrict fluidFlags = cells.fluidFlags();
     auto extrapolate = [&](int w) {
         if (type[w] == 0) return;
         if (!cells.fluidAmong(std::size_t(w))) { // dry: as with no fluid within the kernel
@@ -72,6 +73,7 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
         Lanes sumW{}, sumP{}, sumRx{}, sumRz{};
         forEachCandidateBlock(cells.runs(std::size_t(w)), n, [&](int b0, auto weight) {
             using T = decltype(weight);
+            if (noFluidAmong<lanesIn<T>>(fluidFlags + b0)) return; // (their terms all 0)
             const T dx = xw - loadLanes<T>(x + b0), dz = zw - loadLanes<T>(z + b0);
             const T rhoF = loadLanes<T>(rho + b0);
             const T W = kernel.W(sqrtLanes(dx * dx + dz * dz)) * weight *
@@ -211,8 +213,8 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     constexpr bool single = std::is_same_v<S, float>;
     const int n = int(pa.size());
     const std::size_t size = pa.size();
-    const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
-    const double *__restrict vx = pa.vx.data(), *__restrict vz = pa.vz.data();
+    const double* __restrict x = pa.x.data(), * __restrict z = pa.z.data();
+    const double* __restrict vx = pa.vx.data(), * __restrict vz = pa.vz.data();
     const double* uRelease = releaseVx ? releaseVx->data() : vx;
     const double* wRelease = releaseVz ? releaseVz->data() : vz;
     const double* __restrict p = pa.p.data(), * __restrict rho = pa.rho.data();
@@ -225,6 +227,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     const int* __restrict type = pa.type.data();
     const double* __restrict fluidD = cells.fluidWeight();
     const S* __restrict fluid = cells.fluidWeightAs<S>();
+    const std::uint8_t* __restrict fluidFlags = cells.fluidFlags();
     constexpr bool ec = M == MomentumForm::EnergyConserving;
     const S h = S(kernel.h), alpha = S(prm.alpha), beta = S(prm.beta), rhoRefS = S(state.rhoRef);
     const double r0 = prm.contactRadius, r02 = r0 * r0, strength = prm.contactStrength;
@@ -285,77 +288,79 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
             // The smallest r^2 to a wall particle, for the wall contact, is tracked only where
             // the stencil holds one: elsewhere (most of the water) no pair could change it,
             // neither a's own nor a wall particle's visit (a's stencil would then hold it).
-            auto visitPairs = [&](auto nearWall) __attribute__((always_inline)) {
+            // A wall particle skips the blocks of wall candidates: their pairs' terms go to
+            // wall particles' sums, which are dropped.
+            auto visitPairs = [&](auto nearWall, auto wallA) __attribute__((always_inline)) {
                 constexpr bool trackWalls = decltype(nearWall)::value;
-                forEachLaterCandidateBlock<V>(
-                    cells.runs(std::size_t(a)), a, n,
-                    [ =, &sxA, &szA, &bxx, &bxz, &bzz, &gsx, &gsz, &
-                      nearestA ](int b0, auto weight) __attribute__((always_inline)) {
-                        using T = decltype(weight);
-                        const T dx = differenceLanes<T>(xa, x + b0),
-                                dz = differenceLanes<T>(za, z + b0);
-                        const T r2 = dx * dx + dz * dz;
-                        const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
-                        const T fluidB = loadLanes<T>(fluid + b0);
-                        // The pair's term for a (qA) and for b (qB), m P_ab with P_ab the pressure
-                        // term, (p_a + p_b) / (rho_a rho_b) in the paper's form (each particle's
-                        // 1 / rho applied to its sums at the end) or p_a / rho_a^2 + p_b / rho_b^2
-                        // in Monaghan's, plus Pi_ab, the artificial viscosity (fluid pairs only).
-                        const T P = pA + loadLanes<T>(pairP + b0);
-                        T qA, qB;
+                constexpr bool fromWall = decltype(wallA)::value;
+                auto pair = [ =, &sxA, &szA, &bxx, &bxz, &bzz, &gsx, &gsz, &
+                              nearestA ](int b0, auto weight) __attribute__((always_inline)) {
+                    using T = decltype(weight);
+                    const T dx = differenceLanes<T>(xa, x + b0),
+                            dz = differenceLanes<T>(za, z + b0);
+                    const T r2 = dx * dx + dz * dz;
+                    const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
+                    const T fluidB = loadLanes<T>(fluid + b0);
+                    // The pair's term for a (qA) and for b (qB), m P_ab with P_ab the pressure
+                    // term, (p_a + p_b) / (rho_a rho_b) in the paper's form (each particle's
+                    // 1 / rho applied to its sums at the end) or p_a / rho_a^2 + p_b / rho_b^2
+                    // in Monaghan's, plus Pi_ab, the artificial viscosity (fluid pairs only).
+                    const T P = pA + loadLanes<T>(pairP + b0);
+                    T qA, qB;
+                    if constexpr (ec)
+                        qA = P * loadLanes<T>(volume + b0), qB = P * volumeA;
+                    else
+                        qA = P * loadLanes<T>(mS + b0), qB = P * mA;
+                    if constexpr (Viscous) {
+                        const T vDotR = (vxa - loadLanes<T>(vxS + b0)) * dx +
+                                        (vza - loadLanes<T>(vzS + b0)) * dz;
+                        const T rhoB = loadLanes<T>(rhoS + b0), mB = loadLanes<T>(mS + b0);
+                        const T Pi =
+                            (fluidA * fluidB) *
+                            artificialViscosity(vDotR, r2, h, S(0.5) * (cA + loadLanes<T>(c + b0)),
+                                                rhoRefS + S(0.5) * (rhoA + rhoB), alpha, beta);
                         if constexpr (ec)
-                            qA = P * loadLanes<T>(volume + b0), qB = P * volumeA;
+                            qA += Pi * ((rhoRefS + rhoA) * mB), qB += Pi * ((rhoRefS + rhoB) * mA);
                         else
-                            qA = P * loadLanes<T>(mS + b0), qB = P * mA;
-                        if constexpr (Viscous) {
-                            const T vDotR = (vxa - loadLanes<T>(vxS + b0)) * dx +
-                                            (vza - loadLanes<T>(vzS + b0)) * dz;
-                            const T rhoB = loadLanes<T>(rhoS + b0), mB = loadLanes<T>(mS + b0);
-                            const T Pi = (fluidA * fluidB) *
-                                         artificialViscosity(
-                                             vDotR, r2, h, S(0.5) * (cA + loadLanes<T>(c + b0)),
-                                             rhoRefS + S(0.5) * (rhoA + rhoB), alpha, beta);
-                            if constexpr (ec)
-                                qA += Pi * ((rhoRefS + rhoA) * mB),
-                                    qB += Pi * ((rhoRefS + rhoB) * mA);
-                            else
-                                qA += Pi * mB, qB += Pi * mA;
-                        }
-                        const T sA = qA * F, sB = qB * F;
-                        accumulate(sxA, sA * dx);
-                        accumulate(szA, sA * dz);
-                        subtractFrom(sx + b0, sB * dx); // r_ba = -r_ab
-                        subtractFrom(sz + b0, sB * dz);
-                        // (fluid pairs only; b's sums as a's, with r_ba r_ba^T)
-                        if constexpr (Gradient) {
-                            const T FVB = F * fluidB * loadLanes<T>(volume + b0),
-                                    FVA = F * (fluidA * volumeA);
-                            const T dRho = loadLanes<T>(rhoS + b0) - rhoA;
-                            const T dxx = dx * dx, dxz = dx * dz, dzz = dz * dz;
-                            accumulate(bxx, -FVB * dxx), accumulate(bxz, -FVB * dxz),
-                                accumulate(bzz, -FVB * dzz);
-                            accumulate(gsx, dRho * FVB * dx), accumulate(gsz, dRho * FVB * dz);
-                            subtractFrom(gb[0] + b0, FVA * dxx),
-                                subtractFrom(gb[1] + b0, FVA * dxz);
-                            subtractFrom(gb[2] + b0, FVA * dzz);
-                            addTo(gb[3] + b0, dRho * FVA * dx), addTo(gb[4] + b0, dRho * FVA * dz);
-                        }
-                        if constexpr (trackWalls) {
-                            if (aFluid) // (a fluid candidate, or one weighted 0, as far away)
-                                keepSmallest(nearestA, select(weight > 0, r2 + fluidB * farAway,
-                                                              splat<T>(farAway)));
-                            else
-                                keepSmallestAt(nearest + b0,
-                                               select(weight > 0, r2, splat<T>(farAway)));
-                        }
-                    });
+                            qA += Pi * mB, qB += Pi * mA;
+                    }
+                    const T sA = qA * F, sB = qB * F;
+                    accumulate(sxA, sA * dx);
+                    accumulate(szA, sA * dz);
+                    subtractFrom(sx + b0, sB * dx); // r_ba = -r_ab
+                    subtractFrom(sz + b0, sB * dz);
+                    // (fluid pairs only; b's sums as a's, with r_ba r_ba^T)
+                    if constexpr (Gradient) {
+                        const T FVB = F * fluidB * loadLanes<T>(volume + b0),
+                                FVA = F * (fluidA * volumeA);
+                        const T dRho = loadLanes<T>(rhoS + b0) - rhoA;
+                        const T dxx = dx * dx, dxz = dx * dz, dzz = dz * dz;
+                        accumulate(bxx, -FVB * dxx), accumulate(bxz, -FVB * dxz),
+                            accumulate(bzz, -FVB * dzz);
+                        accumulate(gsx, dRho * FVB * dx), accumulate(gsz, dRho * FVB * dz);
+                        subtractFrom(gb[0] + b0, FVA * dxx), subtractFrom(gb[1] + b0, FVA * dxz);
+                        subtractFrom(gb[2] + b0, FVA * dzz);
+                        addTo(gb[3] + b0, dRho * FVA * dx), addTo(gb[4] + b0, dRho * FVA * dz);
+                    }
+                    if constexpr (fromWall)
+                        keepSmallestAt(nearest + b0, select(weight > 0, r2, splat<T>(farAway)));
+                    else if constexpr (trackWalls)
+                        // (a fluid candidate, or one weighted 0, as far away)
+                        keepSmallest(nearestA,
+                                     select(weight > 0, r2 + fluidB * farAway, splat<T>(farAway)));
+                };
+                forEachLaterBlockOf<V, fromWall>(cells.runs(std::size_t(a)), a, n, fluidFlags,
+                                                 pair);
             };
-            const bool nearWall = cells.wallAmong(std::size_t(a)); // (always, for a wall particle)
+            if (!aFluid) {
+                visitPairs(std::true_type{}, std::true_type{});
+                return;
+            }
+            const bool nearWall = cells.wallAmong(std::size_t(a));
             if (nearWall)
-                visitPairs(std::true_type{});
+                visitPairs(std::true_type{}, std::false_type{});
             else
-                visitPairs(std::false_type{});
-            if (!aFluid) return;
+                visitPairs(std::false_type{}, std::false_type{});
             sx[a] = S(sx[a] + sumLanes(sxA)), sz[a] = S(sz[a] + sumLanes(szA));
             if (nearWall) nearest[a] = minLanes(nearest[a], smallestLane(nearestA));
             if constexpr (Gradient) {
@@ -451,7 +456,7 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
                         std::vector<double>& D) {
     using V = LanesOf<S>;
     const int n = int(pa.size());
-    const double *__restrict x = pa.x.data(), *__restrict z = pa.z.data();
+    const double* __restrict x = pa.x.data(), * __restrict z = pa.z.data();
     const StateInPrecision<S> state(pa, prm.eos, f);
     const S* __restrict vxS = state.vx, * __restrict vzS = state.vz;
     const S* __restrict mS = state.m, * __restrict rhoS = state.rho;
@@ -460,6 +465,7 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     const S* __restrict gx = f.gradRhoX.data();
     const S* __restrict gz = f.gradRhoZ.data();
     const int* __restrict type = pa.type.data();
+    const std::uint8_t* __restrict fluidFlags = cells.fluidFlags();
     const double h = kernel.h;
     const S halfG = S(-0.5 * prm.g.z);
     const S twoCoefficient = S(2 * prm.diffusion); // 2 delta h c0
@@ -488,9 +494,10 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
             const S gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
             const S gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
             V sumA{};
-            forEachLaterCandidateBlock<V>(
-                cells.runs(std::size_t(a)), a, n,
-                [ =, &sumA ](int b0, auto weight) __attribute__((always_inline)) {
+            // (a wall particle skips the blocks of wall candidates, as in computeAcceleration)
+            auto visitPairs = [&](auto wallA) __attribute__((always_inline)) {
+                constexpr bool fromWall = decltype(wallA)::value;
+                auto pair = [ =, &sumA ](int b0, auto weight) __attribute__((always_inline)) {
                     using T = decltype(weight);
                     const T dx = differenceLanes<T>(xa, x + b0),
                             dz = differenceLanes<T>(za, z + b0);
@@ -501,9 +508,11 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
                         (vxa - loadLanes<T>(vxS + b0)) * dx + (vza - loadLanes<T>(vzS + b0)) * dz;
                     T termA = loadLanes<T>(mS + b0) * vDotR, termB = mA * vDotR;
                     if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
-                        // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
-                        // et al. 2019), so a stratified column at rest is left alone:
-                        //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) V_b
+                        // Molteni & Colagrossi (2009) with the hydrostatic part removed
+                        // (Fourtakas et al. 2019), so a stratified column at rest is left
+                        // alone:
+                        //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F)
+                        //   V_b
                         // (V_b = m_b/rho_b; the wall's weight 0 leaves walls out without a
                         // branch); for b the difference changes sign, F does not.
                         const T rhoHydroBA =
@@ -513,8 +522,8 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
                         termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
                     } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
                         // Antuono et al. (2010): the difference less its linear part, from both
-                        // particles' renormalised gradients, so only what no linear field explains
-                        // (particle-scale noise) is diffused:
+                        // particles' renormalised gradients, so only what no linear field
+                        // explains (particle-scale noise) is diffused:
                         //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
                         //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab
                         // (psi_ab = -psi_ba).
@@ -526,8 +535,15 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
                     }
                     accumulate(sumA, termA * F);
                     addTo(sum + b0, termB * F);
-                });
-            if (!aFluid) return;
+                };
+                forEachLaterBlockOf<V, fromWall>(cells.runs(std::size_t(a)), a, n, fluidFlags,
+                                                 pair);
+            };
+            if (!aFluid) {
+                visitPairs(std::true_type{});
+                return;
+            }
+            visitPairs(std::false_type{});
             sum[a] = S(sum[a] + sumLanes(sumA));
         });
 
