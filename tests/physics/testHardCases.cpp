@@ -15,7 +15,6 @@
 
 #include <fstream>
 
-
 using namespace nami;
 
 namespace {
@@ -53,7 +52,7 @@ void expectSound(const test::HardCaseCheck& c, double endTime) {
 // 1.6-1.8 rho0 g dx with delta 0.5, 5-8 with 0.1).
 TEST(HardCases, DamBreakImpactAndOverturningAtThreeResolutions) {
     const double available = 1000 * 9.81 * (1.2 * 0.6 * 0.3 - 3.2 * 0.225 * 0.225 / 2);
-    double previousEnd = 0;
+    double previousEnd = 0, previousNoise = 0;
     for (const char* dx : {"0.04", "0.02", "0.01"}) {
         const std::string dir =
             test::runTutorial("damBreakImpact", std::string("hard_damBreakImpact_") + dx,
@@ -63,6 +62,14 @@ TEST(HardCases, DamBreakImpactAndOverturningAtThreeResolutions) {
         std::printf("damBreakImpact dx %s, not asserted: pressure noise %s rho0 g dx (worst %.0f "
                     "Pa, at the end %.0f Pa)\n",
                     dx, c.worstNoise < c.rho0gdx ? "below" : "ABOVE", c.worstNoise, c.endNoise);
+        // The impacts' residuals sit on a handful of particles where a jet a few particles
+        // thick lands (tutorials/damBreakImpact): their RMS over the interior falls in pascals
+        // as dx halves (~ dx: a fixed few of ~1 / dx^2 particles, each at the stagnation
+        // pressure, ~ 1 / dx in units of rho0 g dx). Noise that did not shrink with the
+        // particle spacing would hold it or make it grow.
+        if (previousNoise > 0)
+            EXPECT_LT(c.worstNoise, previousNoise) << "the impact noise did not fall as dx halved";
+        previousNoise = c.worstNoise;
         expectRanSound(c, 1.98);
         expectWallsTight(c);
         EXPECT_LT(c.energyMax - c.energyStart, 0.01 * available) << "energy gained";
@@ -72,7 +79,8 @@ TEST(HardCases, DamBreakImpactAndOverturningAtThreeResolutions) {
     }
     // The pure paper scheme on the same impact, for the record (not asserted: issue #8 asks
     // that the stabilised scheme runs; bench/accuracy shows what the stabiliser costs).
-    const std::string dir = test::prepareCase("damBreakImpact", "hard_damBreakImpact_pure_0.02", {});
+    const std::string dir =
+        test::prepareCase("damBreakImpact", "hard_damBreakImpact_pure_0.02", {});
     {
         std::ifstream in(dir + "/system/sphSchemes");
         std::string line, text;
@@ -174,12 +182,11 @@ TEST(HardCases, PlungingBreakerOnASteepSlopeRunsUpAndDrains) {
 // curved face and is turned back seaward by it. Nothing may pass through the curved
 // face: every fluid particle must stay outside the wall's polygon.
 TEST(HardCases, GreenWaterOnTheFlareFaceTurnsBack) {
-    const std::string dir =
-        test::runTutorial("flareSeawall", "hard_flareSeawall",
-                          {{"constant/geometryDict", "dx", "0.04"},
-                           {"system/controlDict", "endTime", "12"},
-                           {"system/controlDict", "writeInterval", "0.1"},
-                           {"system/controlDict", "averageFrom", "6"}});
+    const std::string dir = test::runTutorial("flareSeawall", "hard_flareSeawall",
+                                              {{"constant/geometryDict", "dx", "0.04"},
+                                               {"system/controlDict", "endTime", "12"},
+                                               {"system/controlDict", "writeInterval", "0.1"},
+                                               {"system/controlDict", "averageFrom", "6"}});
     double highest = 0;
     std::size_t turnedBack = 0;
     const test::HardCaseCheck c = test::inspectRun(dir, [&](double, const Particles& pa) {
@@ -241,12 +248,12 @@ TEST(HardCases, StandardSchemeAtThePaddleKeepsToTheWaves) {
     const double H = 0.1, T = 1.6, depth = 0.5;
     const double k = waveNumber(2 * M_PI / T, depth);
     const double crestSpeed = M_PI * H / T / std::tanh(k * depth);
-    const std::string dir = test::runTutorial(
-        "waveFlume", "hard_waveFlumeStandard",
-        test::shortWaveFlume({{"constant/geometryDict", "dx", "0.04"},
-                              {"system/sphSchemes", "scheme", "standard"},
-                              {"system/controlDict", "endTime", "8"},
-                              {"system/controlDict", "writeInterval", "0.1"}}));
+    const std::string dir =
+        test::runTutorial("waveFlume", "hard_waveFlumeStandard",
+                          test::shortWaveFlume({{"constant/geometryDict", "dx", "0.04"},
+                                                {"system/sphSchemes", "scheme", "standard"},
+                                                {"system/controlDict", "endTime", "8"},
+                                                {"system/controlDict", "writeInterval", "0.1"}}));
     double maxSpeed = 0, maxSpeedTime = 0;
     const test::HardCaseCheck c = test::inspectRun(dir, [&](double t, const Particles& pa) {
         for (std::size_t i = 0; i < pa.size(); ++i)
