@@ -494,56 +494,48 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
             const S gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
             const S gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
             V sumA{};
-            // (a wall particle skips the blocks of wall candidates, as in computeAcceleration)
-            auto visitPairs = [&](auto wallA) __attribute__((always_inline)) {
-                constexpr bool fromWall = decltype(wallA)::value;
-                auto pair = [ =, &sumA ](int b0, auto weight) __attribute__((always_inline)) {
-                    using T = decltype(weight);
-                    const T dx = differenceLanes<T>(xa, x + b0),
-                            dz = differenceLanes<T>(za, z + b0);
-                    const T r2 = dx * dx + dz * dz;
-                    const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
-                    // (v_a - v_b) . r_ab, the same for b: both differences change sign
-                    const T vDotR =
-                        (vxa - loadLanes<T>(vxS + b0)) * dx + (vza - loadLanes<T>(vzS + b0)) * dz;
-                    T termA = loadLanes<T>(mS + b0) * vDotR, termB = mA * vDotR;
-                    if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
-                        // Molteni & Colagrossi (2009) with the hydrostatic part removed
-                        // (Fourtakas et al. 2019), so a stratified column at rest is left
-                        // alone:
-                        //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F)
-                        //   V_b
-                        // (V_b = m_b/rho_b; the wall's weight 0 leaves walls out without a
-                        // branch); for b the difference changes sign, F does not.
-                        const T rhoHydroBA =
-                            halfG * dz * (rhoOverC2A + loadLanes<T>(rhoOverC2 + b0));
-                        const T d = twoCoefficient * (loadLanes<T>(rhoS + b0) - rhoA - rhoHydroBA) *
-                                    r2 / (r2 + eps2);
-                        termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
-                    } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
-                        // Antuono et al. (2010): the difference less its linear part, from both
-                        // particles' renormalised gradients, so only what no linear field
-                        // explains (particle-scale noise) is diffused:
-                        //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
-                        //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab
-                        // (psi_ab = -psi_ba).
-                        const T psi = 2 * (loadLanes<T>(rhoS + b0) - rhoA) +
-                                      (gxA + loadLanes<T>(gx + b0)) * dx +
-                                      (gzA + loadLanes<T>(gz + b0)) * dz;
-                        const T d = coefficient * psi * r2 / (r2 + eps2);
-                        termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
-                    }
-                    accumulate(sumA, termA * F);
-                    addTo(sum + b0, termB * F);
-                };
-                forEachLaterBlockOf<V, fromWall>(cells.runs(std::size_t(a)), a, n, fluidFlags,
-                                                 pair);
+            auto pair = [ =, &sumA ](int b0, auto weight) __attribute__((always_inline)) {
+                using T = decltype(weight);
+                const T dx = differenceLanes<T>(xa, x + b0), dz = differenceLanes<T>(za, z + b0);
+                const T r2 = dx * dx + dz * dz;
+                const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
+                // (v_a - v_b) . r_ab, the same for b: both differences change sign
+                const T vDotR =
+                    (vxa - loadLanes<T>(vxS + b0)) * dx + (vza - loadLanes<T>(vzS + b0)) * dz;
+                T termA = loadLanes<T>(mS + b0) * vDotR, termB = mA * vDotR;
+                if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
+                    // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
+                    // et al. 2019), so a stratified column at rest is left alone:
+                    //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) V_b
+                    // (V_b = m_b/rho_b; the wall's weight 0 leaves walls out without a
+                    // branch); for b the difference changes sign, F does not.
+                    const T rhoHydroBA = halfG * dz * (rhoOverC2A + loadLanes<T>(rhoOverC2 + b0));
+                    const T d = twoCoefficient * (loadLanes<T>(rhoS + b0) - rhoA - rhoHydroBA) *
+                                r2 / (r2 + eps2);
+                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
+                } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
+                    // Antuono et al. (2010): the difference less its linear part, from both
+                    // particles' renormalised gradients, so only what no linear field
+                    // explains (particle-scale noise) is diffused:
+                    //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
+                    //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab
+                    // (psi_ab = -psi_ba).
+                    const T psi = 2 * (loadLanes<T>(rhoS + b0) - rhoA) +
+                                  (gxA + loadLanes<T>(gx + b0)) * dx +
+                                  (gzA + loadLanes<T>(gz + b0)) * dz;
+                    const T d = coefficient * psi * r2 / (r2 + eps2);
+                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
+                }
+                accumulate(sumA, termA * F);
+                addTo(sum + b0, termB * F);
             };
+            // (a wall particle skips the blocks of wall candidates, as in computeAcceleration)
+            const CellStencil::Runs& runs = cells.runs(std::size_t(a));
             if (!aFluid) {
-                visitPairs(std::true_type{});
+                forEachLaterBlockOf<V, true>(runs, a, n, fluidFlags, pair);
                 return;
             }
-            visitPairs(std::false_type{});
+            forEachLaterBlockOf<V, false>(runs, a, n, fluidFlags, pair);
             sum[a] = S(sum[a] + sumLanes(sumA));
         });
 
