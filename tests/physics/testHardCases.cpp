@@ -67,8 +67,9 @@ TEST(HardCases, DamBreakImpactAndOverturningAtThreeResolutions) {
         // as dx halves (~ dx: a fixed few of ~1 / dx^2 particles, each at the stagnation
         // pressure, ~ 1 / dx in units of rho0 g dx). Noise that did not shrink with the
         // particle spacing would hold it or make it grow.
-        if (previousNoise > 0)
+        if (previousNoise > 0) {
             EXPECT_LT(c.worstNoise, previousNoise) << "the impact noise did not fall as dx halved";
+        }
         previousNoise = c.worstNoise;
         expectRanSound(c, 1.98);
         expectWallsTight(c);

@@ -17,6 +17,7 @@
 // round-off between machines of different vector widths (as they do with and without FMA).
 #include <cmath>
 #include <cstring>
+#include <immintrin.h>
 #include <type_traits>
 
 namespace nami {
@@ -106,10 +107,38 @@ template <class T> inline T differenceLanes(double a, const double* p) {
 
 // v in every lane.
 template <class T> inline T splat(ScalarOf<T> v) {
-    if constexpr (lanesIn<T> == 1)
+    if constexpr (lanesIn<T> == 1) {
         return v;
+    } else { // (one broadcast; T{} + v was an addition, 0 + v, and then one)
+        T r;
+        for (int l = 0; l < lanesIn<T>; ++l)
+            r[l] = v;
+        return r;
+    }
+}
+
+// A value every block of a particle's pair loop uses, splat once per particle: as<T>(b) is the
+// scalar for a scalar T, the lanes for lanes. (Splat inside the loop body, GCC keeps the
+// scalar and splats it again before each run of candidates: some 12 broadcasts a run.)
+template <class S> struct Broadcast {
+    S value;
+    std::conditional_t<std::is_same_v<S, float>, FloatLanes, Lanes> lanes;
+    Broadcast(S v) : value(v), lanes(splat<decltype(lanes)>(v)) {}
+};
+template <class T, class S> inline T as(const Broadcast<S>& b) {
+    if constexpr (lanesIn<T> == 1)
+        return T(b.value);
     else
-        return T{} + v;
+        return b.lanes;
+}
+// differenceLanes (above) from a splat value.
+template <class T> inline T differenceLanes(const Broadcast<double>& a, const double* p) {
+    if constexpr (std::is_same_v<T, FloatLanes>)
+        return __builtin_convertvector(a.lanes - loadLanes<Lanes>(p), FloatLanes);
+    else if constexpr (std::is_same_v<T, Lanes>)
+        return a.lanes - loadLanes<Lanes>(p);
+    else
+        return T(a.value - *p);
 }
 
 // 0, 1, ..., lanesIn<T> - 1 (0 for a scalar).
@@ -138,27 +167,54 @@ inline FloatLanes select(FloatLaneMask c, FloatLanes a, FloatLanes b) {
 inline double maxLanes(double a, double b) {
     return a > b ? a : b;
 }
+// (Lanes and FloatLanes: the instructions, which are a > b ? a : b and a < b ? a : b exactly,
+// NaNs and signed zeros alike, where GCC makes the selects a comparison and a blend, or an
+// and with b = 0: two operations in the kernels' inner loops)
 inline Lanes maxLanes(Lanes a, Lanes b) {
-    return a > b ? a : b;
+#if defined(__AVX512F__)
+    return Lanes(_mm512_max_pd(__m512d(a), __m512d(b)));
+#elif defined(__AVX__)
+    return Lanes(_mm256_max_pd(__m256d(a), __m256d(b)));
+#else
+    return Lanes(_mm_max_pd(__m128d(a), __m128d(b)));
+#endif
 }
 inline float maxLanes(float a, float b) {
     return a > b ? a : b;
 }
 inline FloatLanes maxLanes(FloatLanes a, FloatLanes b) {
-    return a > b ? a : b;
+#if defined(__AVX512F__)
+    return FloatLanes(_mm256_max_ps(__m256(a), __m256(b)));
+#elif defined(__AVX__)
+    return FloatLanes(_mm_max_ps(__m128(a), __m128(b)));
+#else
+    return a > b ? a : b; // (two floats: half an SSE register)
+#endif
 }
 
 inline double minLanes(double a, double b) {
     return a < b ? a : b;
 }
 inline Lanes minLanes(Lanes a, Lanes b) {
-    return a < b ? a : b;
+#if defined(__AVX512F__)
+    return Lanes(_mm512_min_pd(__m512d(a), __m512d(b)));
+#elif defined(__AVX__)
+    return Lanes(_mm256_min_pd(__m256d(a), __m256d(b)));
+#else
+    return Lanes(_mm_min_pd(__m128d(a), __m128d(b)));
+#endif
 }
 inline float minLanes(float a, float b) {
     return a < b ? a : b;
 }
 inline FloatLanes minLanes(FloatLanes a, FloatLanes b) {
-    return a < b ? a : b;
+#if defined(__AVX512F__)
+    return FloatLanes(_mm256_min_ps(__m256(a), __m256(b)));
+#elif defined(__AVX__)
+    return FloatLanes(_mm_min_ps(__m128(a), __m128(b)));
+#else
+    return a < b ? a : b; // (two floats: half an SSE register)
+#endif
 }
 // The smallest lane.
 template <class T> inline ScalarOf<T> smallestLane(T x) {

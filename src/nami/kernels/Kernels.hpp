@@ -66,9 +66,9 @@ struct CubicSpline : KernelEvaluation<CubicSpline> {
 struct WendlandC2 : KernelEvaluation<WendlandC2> {
     static constexpr double supportFactor = 2.0;
     static constexpr const char* name = "wendlandC2";
-    double h, invH, sigma, gradScale;
+    double h, invH, halfInvH, sigma, gradScale;
     explicit WendlandC2(double h_)
-        : h(h_), invH(1 / h_), sigma(7.0 / (4.0 * M_PI * h_ * h_)),
+        : h(h_), invH(1 / h_), halfInvH(0.5 * invH), sigma(7.0 / (4.0 * M_PI * h_ * h_)),
           gradScale(-5 * sigma * invH * invH) {}
     double radius() const { return supportFactor * h; }
 
@@ -83,7 +83,7 @@ struct WendlandC2 : KernelEvaluation<WendlandC2> {
     double shapeScale() const { return gradScale; }
     template <class T> T shape(T r) const {
         using S = ScalarOf<T>;
-        const T a = maxLanes(1 - S(0.5) * r * S(invH), splat<T>(0));
+        const T a = maxLanes(1 - r * S(halfInvH), splat<T>(0)); // (0.5 r invH exactly)
         return a * a * a;
     }
 };

@@ -142,8 +142,9 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
     // sites the body would be copied three times; called per particle, its set-up, the
     // pass's pointers and constants, was redone for every particle)
     auto run = [&](int k) __attribute__((noinline)) {
+        std::decay_t<Visit> body(visit);
         for (int i = bands[std::size_t(k)]; i < bands[std::size_t(k) + 1]; ++i)
-            visit(i);
+            body(i);
         done[std::size_t(k)].store(true, std::memory_order_release);
         wakeSleepers();
     };

@@ -275,14 +275,15 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     f.pending = nullptr;
 
     forEachInBands(
-        cells, [&](int a) __attribute__((always_inline)) {
+        cells, [ =, &cells, &kernel ](int a) __attribute__((always_inline)) {
             const bool aFluid = type[a] == 0;
             if (!aFluid && !cells.fluidAmong(std::size_t(a))) return;
-            const double xa = x[a], za = z[a];
-            const S vxa = vxS[a], vza = vzS[a], rhoA = rhoS[a];
-            const S pA = pairP[a], mA = mS[a], volumeA = volume[a];
+            const Broadcast<double> xa = x[a], za = z[a];
+            const Broadcast<S> vxa = vxS[a], vza = vzS[a], rhoA = rhoS[a];
+            const Broadcast<S> pA = pairP[a], mA = mS[a], volumeA = volume[a];
             const S fluidA = aFluid ? 1 : 0;
-            const S cA = Viscous ? c[a] : 0;
+            const Broadcast<S> fluidVolumeA = fluidA * volumeA.value;
+            const Broadcast<S> cA = Viscous ? c[a] : 0;
             V sxA{}, szA{}, bxx{}, bxz{}, bzz{}, gsx{}, gsz{};
             V nearestA = splat<V>(farAway);
             // The smallest r^2 to a wall particle, for the wall contact, is tracked only where
@@ -305,24 +306,25 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                     // term, (p_a + p_b) / (rho_a rho_b) in the paper's form (each particle's
                     // 1 / rho applied to its sums at the end) or p_a / rho_a^2 + p_b / rho_b^2
                     // in Monaghan's, plus Pi_ab, the artificial viscosity (fluid pairs only).
-                    const T P = pA + loadLanes<T>(pairP + b0);
+                    const T P = as<T>(pA) + loadLanes<T>(pairP + b0);
                     T qA, qB;
                     if constexpr (ec)
-                        qA = P * loadLanes<T>(volume + b0), qB = P * volumeA;
+                        qA = P * loadLanes<T>(volume + b0), qB = P * as<T>(volumeA);
                     else
-                        qA = P * loadLanes<T>(mS + b0), qB = P * mA;
+                        qA = P * loadLanes<T>(mS + b0), qB = P * as<T>(mA);
                     if constexpr (Viscous) {
-                        const T vDotR = (vxa - loadLanes<T>(vxS + b0)) * dx +
-                                        (vza - loadLanes<T>(vzS + b0)) * dz;
+                        const T vDotR = (as<T>(vxa) - loadLanes<T>(vxS + b0)) * dx +
+                                        (as<T>(vza) - loadLanes<T>(vzS + b0)) * dz;
                         const T rhoB = loadLanes<T>(rhoS + b0), mB = loadLanes<T>(mS + b0);
-                        const T Pi =
-                            (fluidA * fluidB) *
-                            artificialViscosity(vDotR, r2, h, S(0.5) * (cA + loadLanes<T>(c + b0)),
-                                                rhoRefS + S(0.5) * (rhoA + rhoB), alpha, beta);
+                        const T Pi = (fluidA * fluidB) *
+                                     artificialViscosity(
+                                         vDotR, r2, h, S(0.5) * (as<T>(cA) + loadLanes<T>(c + b0)),
+                                         rhoRefS + S(0.5) * (as<T>(rhoA) + rhoB), alpha, beta);
                         if constexpr (ec)
-                            qA += Pi * ((rhoRefS + rhoA) * mB), qB += Pi * ((rhoRefS + rhoB) * mA);
+                            qA += Pi * ((rhoRefS + as<T>(rhoA)) * mB),
+                                qB += Pi * ((rhoRefS + rhoB) * as<T>(mA));
                         else
-                            qA += Pi * mB, qB += Pi * mA;
+                            qA += Pi * mB, qB += Pi * as<T>(mA);
                     }
                     const T sA = qA * F, sB = qB * F;
                     accumulate(sxA, sA * dx);
@@ -332,8 +334,8 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                     // (fluid pairs only; b's sums as a's, with r_ba r_ba^T)
                     if constexpr (Gradient) {
                         const T FVB = F * fluidB * loadLanes<T>(volume + b0),
-                                FVA = F * (fluidA * volumeA);
-                        const T dRho = loadLanes<T>(rhoS + b0) - rhoA;
+                                FVA = F * as<T>(fluidVolumeA);
+                        const T dRho = loadLanes<T>(rhoS + b0) - as<T>(rhoA);
                         const T dxx = dx * dx, dxz = dx * dz, dzz = dz * dz;
                         accumulate(bxx, -FVB * dxx), accumulate(bxz, -FVB * dxz),
                             accumulate(bzz, -FVB * dzz);
@@ -467,10 +469,10 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     const int* __restrict type = pa.type.data();
     const std::uint8_t* __restrict fluidFlags = cells.fluidFlags();
     const double h = kernel.h;
-    const S halfG = S(-0.5 * prm.g.z);
-    const S twoCoefficient = S(2 * prm.diffusion); // 2 delta h c0
-    const S coefficient = S(prm.diffusion);
-    const S eps2 = S(0.01 * h * h);
+    const Broadcast<S> halfG = S(-0.5 * prm.g.z);
+    const Broadcast<S> twoCoefficient = S(2 * prm.diffusion); // 2 delta h c0
+    const Broadcast<S> coefficient = S(prm.diffusion);
+    const Broadcast<S> eps2 = S(0.01 * h * h);
     const double radius2 = kernel.radius() * kernel.radius();
     constexpr bool diffusion = Diffusion != DiffusionTerm::None;
     // (the sums of the kernel gradient's shape times the pair's term, scaled at the end)
@@ -484,15 +486,16 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     f.pending = nullptr;
 
     forEachInBands(
-        cells, [&](int a) __attribute__((always_inline)) {
+        cells, [ =, &cells, &kernel ](int a) __attribute__((always_inline)) {
             const bool aFluid = type[a] == 0;
             if (!aFluid && !cells.fluidAmong(std::size_t(a))) return;
-            const double xa = x[a], za = z[a];
-            const S vxa = vxS[a], vza = vzS[a], rhoA = rhoS[a], mA = mS[a];
-            const S weightA = diffusion ? diffusionWeight[a] : 0; // (0 for a wall)
-            const S rhoOverC2A = Diffusion == DiffusionTerm::MolteniColagrossi ? rhoOverC2[a] : 0;
-            const S gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
-            const S gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
+            const Broadcast<double> xa = x[a], za = z[a];
+            const Broadcast<S> vxa = vxS[a], vza = vzS[a], rhoA = rhoS[a], mA = mS[a];
+            const Broadcast<S> weightA = diffusion ? diffusionWeight[a] : 0; // (0 for a wall)
+            const Broadcast<S> rhoOverC2A =
+                Diffusion == DiffusionTerm::MolteniColagrossi ? rhoOverC2[a] : 0;
+            const Broadcast<S> gxA = Diffusion == DiffusionTerm::DeltaSPH ? gx[a] : 0;
+            const Broadcast<S> gzA = Diffusion == DiffusionTerm::DeltaSPH ? gz[a] : 0;
             V sumA{};
             auto pair = [ =, &sumA ](int b0, auto weight) __attribute__((always_inline)) {
                 using T = decltype(weight);
@@ -500,19 +503,21 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
                 const T r2 = dx * dx + dz * dz;
                 const T F = kernel.gradShape(sqrtLanes(r2)) * weight;
                 // (v_a - v_b) . r_ab, the same for b: both differences change sign
-                const T vDotR =
-                    (vxa - loadLanes<T>(vxS + b0)) * dx + (vza - loadLanes<T>(vzS + b0)) * dz;
-                T termA = loadLanes<T>(mS + b0) * vDotR, termB = mA * vDotR;
+                const T vDotR = (as<T>(vxa) - loadLanes<T>(vxS + b0)) * dx +
+                                (as<T>(vza) - loadLanes<T>(vzS + b0)) * dz;
+                T termA = loadLanes<T>(mS + b0) * vDotR, termB = as<T>(mA) * vDotR;
                 if constexpr (Diffusion == DiffusionTerm::MolteniColagrossi) {
                     // Molteni & Colagrossi (2009) with the hydrostatic part removed (Fourtakas
                     // et al. 2019), so a stratified column at rest is left alone:
                     //   2 delta h c0 (rho_b - rho_a - rhoHydroBA) r^2/(r^2 + 0.01 h^2) (-F) V_b
                     // (V_b = m_b/rho_b; the wall's weight 0 leaves walls out without a
                     // branch); for b the difference changes sign, F does not.
-                    const T rhoHydroBA = halfG * dz * (rhoOverC2A + loadLanes<T>(rhoOverC2 + b0));
-                    const T d = twoCoefficient * (loadLanes<T>(rhoS + b0) - rhoA - rhoHydroBA) *
-                                r2 / (r2 + eps2);
-                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
+                    const T rhoHydroBA =
+                        as<T>(halfG) * dz * (as<T>(rhoOverC2A) + loadLanes<T>(rhoOverC2 + b0));
+                    const T d = as<T>(twoCoefficient) *
+                                (loadLanes<T>(rhoS + b0) - as<T>(rhoA) - rhoHydroBA) * r2 /
+                                (r2 + as<T>(eps2));
+                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * as<T>(weightA);
                 } else if constexpr (Diffusion == DiffusionTerm::DeltaSPH) {
                     // Antuono et al. (2010): the difference less its linear part, from both
                     // particles' renormalised gradients, so only what no linear field
@@ -520,11 +525,11 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
                     //   delta h c0 psi_ba r^2/(r^2 + 0.01 h^2) (-F) m_b/rho_b,
                     //   psi_ba = 2 (rho_b - rho_a) + (grad rho_a + grad rho_b) . r_ab
                     // (psi_ab = -psi_ba).
-                    const T psi = 2 * (loadLanes<T>(rhoS + b0) - rhoA) +
-                                  (gxA + loadLanes<T>(gx + b0)) * dx +
-                                  (gzA + loadLanes<T>(gz + b0)) * dz;
-                    const T d = coefficient * psi * r2 / (r2 + eps2);
-                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * weightA;
+                    const T psi = 2 * (loadLanes<T>(rhoS + b0) - as<T>(rhoA)) +
+                                  (as<T>(gxA) + loadLanes<T>(gx + b0)) * dx +
+                                  (as<T>(gzA) + loadLanes<T>(gz + b0)) * dz;
+                    const T d = as<T>(coefficient) * psi * r2 / (r2 + as<T>(eps2));
+                    termA -= d * loadLanes<T>(diffusionWeight + b0), termB += d * as<T>(weightA);
                 }
                 accumulate(sumA, termA * F);
                 addTo(sum + b0, termB * F);
