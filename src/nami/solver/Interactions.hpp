@@ -63,18 +63,20 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
     const int* __restrict type = pa.type.data();
     const double* __restrict fluid = cells.fluidWeight();
     const std::uint8_t* __restrict fluidFlags = cells.fluidFlags();
-    auto extrapolate = [&](int w) {
+    // (pointers and the kernel captured by value, the closure copied into each thread: loads
+    // the compiler keeps in registers, where through references it reloaded them a block)
+    auto extrapolate = [=, &cells, &prm](int w) {
         if (type[w] == 0) return;
         if (!cells.fluidAmong(std::size_t(w))) { // dry: as with no fluid within the kernel
             newP[w] = 0;
             return;
         }
-        const double xw = x[w], zw = z[w];
+        const Broadcast<double> xw = x[w], zw = z[w];
         Lanes sumW{}, sumP{}, sumRx{}, sumRz{};
         forEachCandidateBlock(cells.runs(std::size_t(w)), n, [&](int b0, auto weight) {
             using T = decltype(weight);
             if (noFluidAmong<lanesIn<T>>(fluidFlags + b0)) return; // (their terms all 0)
-            const T dx = xw - loadLanes<T>(x + b0), dz = zw - loadLanes<T>(z + b0);
+            const T dx = differenceLanes<T>(xw, x + b0), dz = differenceLanes<T>(zw, z + b0);
             const T rhoF = loadLanes<T>(rho + b0);
             const T W = kernel.W(sqrtLanes(dx * dx + dz * dz)) * weight *
                         loadLanes<T>(fluid + b0); // fluid neighbours only
@@ -98,8 +100,9 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
     ThreadTeam& team = ThreadTeam::shared();
     team.run([&](int t, int threads) {
         const auto [begin, end] = particleRange(&cells, n, t, threads);
+        auto extrapolateHere = extrapolate;
         for (int w = begin; w < end; ++w)
-            extrapolate(w);
+            extrapolateHere(w);
         team.barrier();
         for (int w = begin; w < end; ++w)
             if (type[w] != 0) pa.p[w] = newP[w], pa.rho[w] = prm.eos.density(newP[w]);
