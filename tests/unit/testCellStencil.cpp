@@ -130,33 +130,52 @@ TEST(CellStencil, BlocksTakeEachCandidateOnce) {
 
 // Each pair of candidates is visited once, from the particle lower in memory: its later
 // blocks take (weight 1) only candidates after it, and between them every pair within
-// the radius once. Wide and tall domains, sets of 3 to 900 (the end of memory reached by
-// blocks of the last particles, and sets smaller than a block).
+// the radius once; a candidate taken from past a run's end (Runs::openEnded) lies beyond
+// the radius. Wide and tall domains, sets of 3 to 900 (the end of memory reached by
+// blocks of the last particles, and sets smaller than a block), and a layer five cells
+// thin (each run a whole line of cells, the next line's first particles beside it).
 template <class V> void checkLaterBlocksTakeEachPairOnce() {
     const double radius = 0.04;
-    for (const auto& [n, w, hgt] : {std::tuple{3, 0.05, 0.05}, std::tuple{9, 0.1, 0.03},
-                                    std::tuple{500, 1.0, 0.2}, std::tuple{900, 0.3, 1.5}}) {
+    for (const auto& [n, w, hgt] :
+         {std::tuple{3, 0.05, 0.05}, std::tuple{9, 0.1, 0.03}, std::tuple{500, 1.0, 0.2},
+          std::tuple{900, 0.3, 1.5}, std::tuple{400, 2.0, 0.09}}) {
         const Particles pa = scattered(n, w, hgt, radius, 17u + unsigned(n));
         CellStencil stencil;
         stencil.build(pa.x, pa.z, pa.type, radius);
         std::vector<double> pairs(std::size_t(n) * std::size_t(n), 0.0);
-        for (int a = 0; a < n; ++a)
-            forEachLaterCandidateBlock<V>(
-                stencil.runs(std::size_t(a)), a, n, [&](int b0, auto weight) {
-                    using T = decltype(weight);
-                    const T wt = weight;
-                    for (int l = 0; l < lanesIn<T>; ++l) {
-                        ASSERT_LT(b0 + l, n) << "a block reads past the particles";
-                        double taken;
-                        if constexpr (lanesIn<T> == 1)
-                            taken = wt;
-                        else
-                            taken = wt[l];
-                        if (taken == 0) continue;
-                        EXPECT_GT(b0 + l, a) << "a later block took a particle before its own";
-                        pairs[std::size_t(a) * std::size_t(n) + std::size_t(b0 + l)] += taken;
+        int openEnded = 0;
+        for (int a = 0; a < n; ++a) {
+            const CellStencil::Runs& runs = stencil.runs(std::size_t(a));
+            openEnded += runs.openEnded;
+            auto inRuns = [&](int b) {
+                for (int r = 0; r < runs.count; ++r)
+                    if (b >= runs.first[r] && b < runs.last[r]) return true;
+                return false;
+            };
+            forEachLaterCandidateBlock<V>(runs, a, n, [&](int b0, auto weight) {
+                using T = decltype(weight);
+                const T wt = weight;
+                for (int l = 0; l < lanesIn<T>; ++l) {
+                    ASSERT_LT(b0 + l, n) << "a block reads past the particles";
+                    double taken;
+                    if constexpr (lanesIn<T> == 1)
+                        taken = wt;
+                    else
+                        taken = wt[l];
+                    if (taken == 0) continue;
+                    const int b = b0 + l;
+                    EXPECT_GT(b, a) << "a later block took a particle before its own";
+                    if (!inRuns(b)) {
+                        EXPECT_GE(std::hypot(pa.x[a] - pa.x[b], pa.z[a] - pa.z[b]), radius)
+                            << "a block past a run's end took " << a << "-" << b;
                     }
-                });
+                    pairs[std::size_t(a) * std::size_t(n) + std::size_t(b)] += taken;
+                }
+            });
+        }
+        if (n >= 500) {
+            EXPECT_GT(openEnded, n / 2) << n << " particles: few open-ended runs";
+        }
         for (int a = 0; a < n; ++a)
             for (int b = a + 1; b < n; ++b) {
                 const double d = std::hypot(pa.x[a] - pa.x[b], pa.z[a] - pa.z[b]);

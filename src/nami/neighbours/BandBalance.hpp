@@ -2,9 +2,10 @@
 // BandBalance: each thread's share of a pass's work, learnt from the speeds the threads
 // showed in the passes before. Cores do not all run at one speed: on this project's 2-core
 // VM one core ran the dam break (dx 0.02, one thread, pinned) in 5.1 s and the other in
-// 6.4 s, an hour later in 6.3 and 6.6 s (a hybrid CPU's fast and slow cores differ too). Equal shares leave the fast thread waiting for the slow one at every pass; shares
-// that follow the measured speeds do not. Which thread visits which band changes no sum
-// (each particle's terms arrive in a fixed order), so the balance moves time, not results.
+// 6.4 s, an hour later in 6.3 and 6.6 s (a hybrid CPU's fast and slow cores differ too). Equal
+// shares leave the fast thread waiting for the slow one at every pass; shares that follow the
+// measured speeds do not. Which thread visits which band changes no sum (each particle's terms
+// arrive in a fixed order), so the balance moves time, not results.
 #include <algorithm>
 #include <vector>
 

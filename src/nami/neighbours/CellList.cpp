@@ -67,10 +67,12 @@ int CellList::stencilRuns(int ix, int iz, int reach, int* first, int* last) cons
     int runs = 0;
     if (columnMajor_)
         for (int jx = jx0; jx <= jx1; ++jx, ++runs)
-            first[runs] = cellStart_[cellIndex(jx, jz0)], last[runs] = cellStart_[cellIndex(jx, jz1) + 1];
+            first[runs] = cellStart_[cellIndex(jx, jz0)],
+            last[runs] = cellStart_[cellIndex(jx, jz1) + 1];
     else
         for (int jz = jz0; jz <= jz1; ++jz, ++runs)
-            first[runs] = cellStart_[cellIndex(jx0, jz)], last[runs] = cellStart_[cellIndex(jx1, jz) + 1];
+            first[runs] = cellStart_[cellIndex(jx0, jz)],
+            last[runs] = cellStart_[cellIndex(jx1, jz) + 1];
     return runs;
 }
 
@@ -98,7 +100,8 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
         const int reach = std::max(i - first[0], last[lines - 1] - 1 - i);
         if (reach > maxReach) {
             int seen = worstReach.load();
-            while (seen < reach && !worstReach.compare_exchange_weak(seen, reach)) {}
+            while (seen < reach && !worstReach.compare_exchange_weak(seen, reach)) {
+            }
             return 0;
         }
         std::size_t candidates = 0;
@@ -130,9 +133,11 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
     }
     if (worstReach.load() > 0) // (thrown here: an exception must not leave a parallel region)
         throw std::runtime_error(
-            "neighbour list: a particle's neighbours lie up to " + std::to_string(worstReach.load()) +
+            "neighbour list: a particle's neighbours lie up to " +
+            std::to_string(worstReach.load()) +
             " places from it in memory, more than its 16-bit offsets hold (32767); the domain "
-            "spans " + std::to_string(cells.nx()) + " x " + std::to_string(cells.nz()) +
+            "spans " +
+            std::to_string(cells.nx()) + " x " + std::to_string(cells.nz()) +
             " kernel radii, and its shorter side must stay under about 1,000 radii");
     for (std::size_t i = 0; i < std::size_t(n); ++i)
         start_[i + 1] += start_[i];
@@ -150,7 +155,8 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
 #pragma omp for schedule(static)
         for (int i = 0; i < n; ++i) {
             const int count = gather(i, buffer);
-            std::copy(buffer.begin(), buffer.begin() + count, offsets_.begin() + start_[std::size_t(i)]);
+            std::copy(buffer.begin(), buffer.begin() + count,
+                      offsets_.begin() + start_[std::size_t(i)]);
         }
     }
 }

@@ -23,6 +23,13 @@ public:
     int nx() const { return nx_; }
     int nz() const { return nz_; }
     int cellIndex(int ix, int iz) const { return columnMajor_ ? ix * nz_ + iz : iz * nx_ + ix; }
+    // The inverse: cell c's coordinates.
+    void cellCoordsOf(int c, int& ix, int& iz) const {
+        if (columnMajor_)
+            ix = c / nz_, iz = c % nz_;
+        else
+            iz = c / nx_, ix = c % nx_;
+    }
     // (inline: called for every particle at every rebuild)
     int cellOf(double px, double pz) const {
         int ix, iz;

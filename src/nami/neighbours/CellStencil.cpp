@@ -4,6 +4,7 @@
 #include "nami/neighbours/CellList.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace nami {
@@ -68,6 +69,24 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
         [](bool a, bool b) { return a || b; });
     if (disordered)
         throw std::logic_error("CellStencil::build: the particles are not in cell order");
+    // Runs::openEnded: the particles after each run's end far enough from the cell.
+    threadLoop(long(cellRuns_.size()), [&](long c) {
+        Runs& r = cellRuns_[std::size_t(c)];
+        int ix, iz;
+        cells.cellCoordsOf(int(c), ix, iz);
+        bool open = r.count > 0;
+        for (int k = 0; k < r.count && open; ++k)
+            for (int i = r.last[k]; i < r.last[k] + maxLaneCount - 1 && open; ++i) {
+                if (i >= n) {
+                    open = false;
+                    break;
+                }
+                int jx, jz;
+                cells.cellCoordsOf(cellOf_[std::size_t(i)], jx, jz);
+                open = std::max(std::abs(jx - ix), std::abs(jz - iz)) > reach;
+            }
+        r.openEnded = open;
+    });
     buildBands(cells);
 }
 

@@ -39,6 +39,15 @@ public:
     struct Runs {
         int count = 0;         // 1 to 5
         int first[5], last[5]; // [first[r], last[r]): particles in memory
+        // Whether the maxLaneCount - 1 particles after each run's end lie in cells three or
+        // more cells away (beyond the kernel's radius from every particle of this cell until
+        // the next build: two cells are radius + skin): a block reaching past a run's end
+        // there adds exactly 0 from those lanes (the kernels vanish beyond their radius), so
+        // the passes take a run's last candidates as a whole block, no weights (the stores
+        // reach no farther than the weighted block did). Not so at the end of memory, nor
+        // where the next line of cells holds its first particles near this cell (a short
+        // line, or one empty below).
+        bool openEnded = false;
     };
     static constexpr int reach = 2; // cells per search radius
     static double cellSize(double radius) { return radius / reach; }
@@ -300,6 +309,12 @@ template <class V = Lanes, class Body>
     int own = 0;
     while (runs.last[own] <= a)
         ++own;
+    if (runs.openEnded && L > 1) { // (see Runs::openEnded)
+        for (int r = own; r < runs.count; ++r)
+            for (int b0 = r == own ? a + 1 : runs.first[r]; b0 < runs.last[r]; b0 += L)
+                body(b0, splat<V>(1));
+        return;
+    }
     for (int r = own; r < runs.count; ++r) {
         const int j0 = r == own ? a + 1 : runs.first[r], j1 = runs.last[r];
         const int b0 = forEachWholeBlock<V>(j0, j1, n, body);
