@@ -37,8 +37,7 @@ class CellList;
 class CellStencil {
 public:
     struct Runs {
-        int count = 0;         // 1 to 5
-        int first[5], last[5]; // [first[r], last[r]): particles in memory
+        std::int16_t count = 0; // 1 to 5 (16 bits: openEnded fits beside it, 44 bytes a cell)
         // Whether the maxLaneCount - 1 particles after each run's end lie in cells three or
         // more cells away (beyond the kernel's radius from every particle of this cell until
         // the next build: two cells are radius + skin): a block reaching past a run's end
@@ -48,7 +47,9 @@ public:
         // where the next line of cells holds its first particles near this cell (a short
         // line, or one empty below).
         bool openEnded = false;
+        int first[5], last[5]; // [first[r], last[r]): particles in memory
     };
+    static_assert(sizeof(Runs) == 44, "a cell's runs: 44 bytes (every cell of the grid has them)");
     static constexpr int reach = 2; // cells per search radius
     static double cellSize(double radius) { return radius / reach; }
     // Throws std::logic_error when the particles are not in cell order (memory sorted by
