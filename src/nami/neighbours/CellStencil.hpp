@@ -152,6 +152,9 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
     // sites the body would be copied three times; called per particle, its set-up, the
     // pass's pointers and constants, was redone for every particle)
     auto run = [&](int k) __attribute__((noinline)) {
+        // (a copy in this frame: the pointers and values the passes capture by value then
+        // stay in registers over the band; through the caller's closure they were reloaded
+        // for every particle)
         std::decay_t<Visit> body(visit);
         for (int i = bands[std::size_t(k)]; i < bands[std::size_t(k) + 1]; ++i)
             body(i);
@@ -310,7 +313,7 @@ template <class V = Lanes, class Body>
     int own = 0;
     while (runs.last[own] <= a)
         ++own;
-    if (runs.openEnded && L > 1) { // (see Runs::openEnded)
+    if (runs.openEnded) { // (see Runs::openEnded)
         for (int r = own; r < runs.count; ++r)
             for (int b0 = r == own ? a + 1 : runs.first[r]; b0 < runs.last[r]; b0 += L)
                 body(b0, splat<V>(1));
