@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace nami;
 
@@ -30,4 +31,32 @@ TEST(TaitEos, InternalEnergyIsIntegralOfPOverRhoSquared) {
     const double rho = 1020, e = 1e-4;
     const double dedrho = (eos.internalEnergy(rho + e) - eos.internalEnergy(rho - e)) / (2 * e);
     EXPECT_NEAR(dedrho, eos.pressure(rho) / (rho * rho), 1e-6 * eos.pressure(rho) / (rho * rho));
+}
+
+// The whole powers by squaring: against pow to a few ulps, for each exponent the loop and its
+// shortcuts (7 and 3, gamma 7's) take; and the shortcuts give the loop's very bits (the
+// solver's results must not move with them).
+TEST(TaitEos, WholePowersMatchPowAndTheSquaringLoop) {
+    auto squaringLoop = [](double x, int n) {
+        double r = 1;
+        for (; n; n >>= 1, x *= x)
+            if (n & 1) r *= x;
+        return r;
+    };
+    int checked = 0;
+    for (int n = 0; n <= 15; ++n)
+        for (double x = 0.5; x < 1.6; x += 0.0137) {
+            const double p = TaitEos::wholePower(x, n);
+            EXPECT_EQ(p, squaringLoop(x, n)) << "x " << x << " n " << n;
+            EXPECT_NEAR(p, std::pow(x, n), 8 * std::numeric_limits<double>::epsilon() * p)
+                << "x " << x << " n " << n;
+            ++checked;
+        }
+    EXPECT_GT(checked, 1000);
+    const TaitEos eos(1000, 30, 7);
+    for (double rho : {930.0, 1000.0, 1000.3, 1071.0}) {
+        EXPECT_NEAR(eos.pressure(rho), eos.B * (std::pow(rho / 1000, 7) - 1),
+                    1e-12 * eos.B * std::pow(rho / 1000, 7));
+        EXPECT_NEAR(eos.soundSpeed(rho), 30 * std::pow(rho / 1000, 3), 1e-13 * 30);
+    }
 }

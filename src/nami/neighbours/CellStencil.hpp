@@ -209,11 +209,15 @@ inline ParticleRange particleRange(const CellStencil* cells, int n, int t, int t
     return {int(long(n) * t / threads), int(long(n) * (t + 1) / threads)};
 }
 // body(i) for every i in [0, n), each thread over its particleRange.
+// The body is copied into each thread's frame (as forEachInBands does): what it captures by
+// value, pointers and constants, then stays in registers over the loop, where through the
+// caller's closure it was reloaded for every particle (in every branch that reads it).
 template <class Body> void forEachParticle(const CellStencil* cells, int n, Body&& body) {
     ThreadTeam::shared().run([&](int t, int threads) {
         const auto [begin, end] = particleRange(cells, n, t, threads);
+        std::decay_t<Body> local(body);
         for (int i = begin; i < end; ++i)
-            body(i);
+            local(i);
     });
 }
 // The values f(i), i in [0, n), combined: each thread combines those of its particleRange
@@ -223,9 +227,10 @@ T reduceOverParticles(const CellStencil* cells, int n, T identity, F&& f, Combin
     return reduceOverThreads<T>(
         [&](int t, int threads) {
             const auto [begin, end] = particleRange(cells, n, t, threads);
+            std::decay_t<F> local(f); // (as forEachParticle's)
             T value = identity;
             for (int i = begin; i < end; ++i)
-                value = combine(value, f(i));
+                value = combine(value, local(i));
             return value;
         },
         combine);

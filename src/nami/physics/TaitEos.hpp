@@ -28,9 +28,17 @@ struct TaitEos {
     }
     double soundSpeed(double rho) const {
         const double x = rho / rho0;
-        return c0 * (wholeGamma ? wholePower(x, (wholeGamma - 1) / 2) : std::pow(x, 0.5 * (gamma - 1)));
+        return c0 *
+               (wholeGamma ? wholePower(x, (wholeGamma - 1) / 2) : std::pow(x, 0.5 * (gamma - 1)));
     }
     static double wholePower(double x, int n) { // x^n, n >= 0, by squaring
+        // The usual powers (gamma 7: x^7 for the pressure, x^3 for the sound speed) without
+        // the loop's branches, the very products it forms (1 x = x): the same bits.
+        if (n == 7) {
+            const double x2 = x * x;
+            return (x * x2) * (x2 * x2);
+        }
+        if (n == 3) return x * (x * x);
         double r = 1;
         for (; n; n >>= 1, x *= x)
             if (n & 1) r *= x;

@@ -39,9 +39,11 @@ struct InteractionParams {
 // 'cells').
 inline void updateFluidPressure(Particles& pa, const TaitEos& eos,
                                 const CellStencil* cells = nullptr) {
-    forEachParticle(cells, int(pa.size()), [&](int i) {
-        if (pa.type[std::size_t(i)] == 0)
-            pa.p[std::size_t(i)] = eos.pressure(pa.rho[std::size_t(i)]);
+    const int* __restrict type = pa.type.data();
+    const double* __restrict rho = pa.rho.data();
+    double* __restrict p = pa.p.data();
+    forEachParticle(cells, int(pa.size()), [=](int i) {
+        if (type[i] == 0) p[i] = eos.pressure(rho[i]);
     });
 }
 
@@ -263,8 +265,9 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     // 1.2 dx into the wall at its edge. (Its pairs with fluid particles lie beyond the
     // kernel.)
     const bool fillFactors = f.pending != nullptr;
-    forEachParticle(&cells, n, [&](int a) {
-        if (fillFactors) f.fill(pa, a); // (a's own factors: the loop reads no other's)
+    const auto fill = f.filler(pa);
+    forEachParticle(&cells, n, [=, &cells](int a) {
+        if (fillFactors) fill(a); // (a's own factors: the loop reads no other's)
         const bool drop =
             type[a] == 0 && p[a] < 0 &&
             !hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluidD, radius2);
@@ -481,8 +484,9 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     // (the sums of the kernel gradient's shape times the pair's term, scaled at the end)
     S* __restrict sum = sumsInPrecision(D, f.sum);
     const bool fillFactors = f.pending != nullptr;
-    forEachParticle(&cells, n, [&](int a) {
-        if (fillFactors) f.fill(pa, a); // (a's own factors: the loop reads no other's)
+    const auto fill = f.filler(pa);
+    forEachParticle(&cells, n, [=](int a) {
+        if (fillFactors) fill(a); // (a's own factors: the loop reads no other's)
         sum[a] = 0;
         state.fill(a);
     });
@@ -555,7 +559,7 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     const double scale = kernel.gradShapeScale();
     double* rate = D.data(); // (the same array as sum in double precision)
     const double* __restrict fluidD = cells.fluidWeight();
-    forEachParticle(&cells, n, [&](int a) {
+    forEachParticle(&cells, n, [=, &cells](int a) {
         rate[a] = type[a] == 0 &&
                           hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluidD, radius2)
                       ? scale * double(sum[a])

@@ -26,7 +26,7 @@ template <class S> struct ParticleFactorsOf {
     void update(const Particles& pa, const TaitEos& eos, bool needSoundSpeed,
                 const CellStencil* cells = nullptr) {
         prepare(pa, eos, needSoundSpeed);
-        forEachParticle(cells, int(pa.size()), [&](int a) { fill(pa, a); });
+        forEachParticle(cells, int(pa.size()), filler(pa));
         pending = nullptr;
     }
     // The same left to the pass's first loop over the particles (computeAcceleration), which
@@ -38,12 +38,29 @@ template <class S> struct ParticleFactorsOf {
     }
     const TaitEos* pending = nullptr; // prepared, not yet filled
     bool pendingSoundSpeed = false;
-    void fill(const Particles& pa, int a) {
-        const std::size_t i = std::size_t(a);
-        const double invRho = 1 / pa.rho[i];
-        volume[i] = S(pa.m[i] * invRho);
-        pOverRho2[i] = S(pa.p[i] * invRho * invRho);
-        if (pendingSoundSpeed) soundSpeed[i] = S(pending->soundSpeed(pa.rho[i]));
+    // Fills particle a's factors (after prepare()); plain pointers and values, for the
+    // loops to capture by value.
+    struct Filler {
+        const double *m, *rho, *p;
+        S *volume, *pOverRho2, *soundSpeed;
+        TaitEos eos;
+        bool withSoundSpeed;
+        void operator()(int a) const {
+            const double invRho = 1 / rho[a];
+            volume[a] = S(m[a] * invRho);
+            pOverRho2[a] = S(p[a] * invRho * invRho);
+            if (withSoundSpeed) soundSpeed[a] = S(eos.soundSpeed(rho[a]));
+        }
+    };
+    Filler filler(const Particles& pa) {
+        return {pa.m.data(),
+                pa.rho.data(),
+                pa.p.data(),
+                volume.data(),
+                pOverRho2.data(),
+                soundSpeed.data(),
+                pending ? *pending : TaitEos{},
+                pendingSoundSpeed};
     }
 };
 using ParticleFactors = ParticleFactorsOf<double>;
@@ -61,7 +78,7 @@ template <class S> struct DensityRateFactorsOf {
     void update(const Particles& pa, const TaitEos& eos, bool hydrostatic = true,
                 const CellStencil* cells = nullptr) {
         prepare(pa, eos, hydrostatic);
-        forEachParticle(cells, int(pa.size()), [&](int a) { fill(pa, a); });
+        forEachParticle(cells, int(pa.size()), filler(pa));
         pending = nullptr;
     }
     // The same left to computeDensityRate's first loop over the particles (as
@@ -73,12 +90,24 @@ template <class S> struct DensityRateFactorsOf {
     }
     const TaitEos* pending = nullptr; // prepared, not yet filled
     bool pendingHydrostatic = false;
-    void fill(const Particles& pa, int a) {
-        const std::size_t i = std::size_t(a);
-        diffusionWeight[i] = S(pa.type[i] == 0 ? pa.m[i] / pa.rho[i] : 0.0);
-        if (!pendingHydrostatic) return;
-        const double c = pending->soundSpeed(pa.rho[i]);
-        rhoOverC2[i] = S(pa.rho[i] / (c * c));
+    // Fills particle a's factors (after prepare()), as ParticleFactorsOf::Filler.
+    struct Filler {
+        const int* type;
+        const double *m, *rho;
+        S *diffusionWeight, *rhoOverC2;
+        TaitEos eos;
+        bool hydrostatic;
+        void operator()(int a) const {
+            diffusionWeight[a] = S(type[a] == 0 ? m[a] / rho[a] : 0.0);
+            if (!hydrostatic) return;
+            const double c = eos.soundSpeed(rho[a]);
+            rhoOverC2[a] = S(rho[a] / (c * c));
+        }
+    };
+    Filler filler(const Particles& pa) {
+        return {pa.type.data(),         pa.m.data(),      pa.rho.data(),
+                diffusionWeight.data(), rhoOverC2.data(), pending ? *pending : TaitEos{},
+                pendingHydrostatic};
     }
 };
 using DensityRateFactors = DensityRateFactorsOf<double>;

@@ -42,7 +42,7 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
         domainX0_ = x0 - margin, domainX1_ = x1 + margin, domainZ0_ = z0 - margin, wallsX0_ = x0,
         wallsX1_ = x1, wallTop_ = z1;
     refreshNeighbours();   // sorted as a restart from this state sorts it
-    interact(true, false);   // accelerations of the initial state, for the first time step
+    interact(true, false); // accelerations of the initial state, for the first time step
 }
 
 // Rebuilds the cell stencil when some particle has moved more than skin/2 since the last
@@ -52,10 +52,12 @@ void Simulation::refreshNeighbours() {
         stencil_.build(xBuild_, zBuild_, pa_.type, kernelRadius(kernel_) + skin_);
     listReleased_ = false;
     if (listValid_) {
+        const double* __restrict x = pa_.x.data(), * __restrict z = pa_.z.data();
+        const double* __restrict x0 = xBuild_.data(), * __restrict z0 = zBuild_.data();
         const double maxMove2 = reduceOverParticles(
             &stencil_, int(pa_.size()), 0.0,
-            [&](int i) {
-                const double dx = pa_.x[i] - xBuild_[i], dz = pa_.z[i] - zBuild_[i];
+            [=](int i) {
+                const double dx = x[i] - x0[i], dz = z[i] - z0[i];
                 return dx * dx + dz * dz;
             },
             largest);
@@ -170,10 +172,10 @@ Simulation::Ledger Simulation::ledger() const {
     l.initial = initialFluid_;
     // Counted afresh (the ledger's check must not trust a counter kept alongside), in
     // parallel: this runs every step.
+    const int* __restrict type = pa_.type.data();
     const long fluid = reduceOverParticles(
         &stencil_, int(pa_.size()), 0L,
-        [&](int i) { return long(pa_.type[std::size_t(i)] == int(ParticleType::Fluid)); },
-        std::plus<long>());
+        [=](int i) { return long(type[i] == int(ParticleType::Fluid)); }, std::plus<long>());
     l.inDomain = std::size_t(fluid);
     l.overtopped = overtopped_;
     l.removedOther = removedStray_; // stray splash (and splash thrown over the walls)
@@ -473,12 +475,14 @@ double Simulation::stableTimeStep() const {
     struct Largest {
         double rho, v2;
     };
+    const int* __restrict type = pa_.type.data();
+    const double* __restrict rho = pa_.rho.data();
+    const double* __restrict vx = pa_.vx.data(), * __restrict vz = pa_.vz.data();
     const Largest most = reduceOverParticles( // (both in one pass over the particles)
         &stencil_, int(pa_.size()), Largest{settings_.eos.rho0, 0.0},
-        [&](int i) {
-            return pa_.type[i] == 0
-                       ? Largest{pa_.rho[i], pa_.vx[i] * pa_.vx[i] + pa_.vz[i] * pa_.vz[i]}
-                       : Largest{0.0, 0.0};
+        [=](int i) {
+            return type[i] == 0 ? Largest{rho[i], vx[i] * vx[i] + vz[i] * vz[i]}
+                                : Largest{0.0, 0.0};
         },
         [](Largest a, Largest b) {
             return Largest{largest(a.rho, b.rho), largest(a.v2, b.v2)};

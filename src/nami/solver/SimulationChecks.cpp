@@ -29,14 +29,19 @@ Simulation::StateCheck Simulation::checkState() const {
     // this runs every step): a density band a little narrower than health()'s, so that
     // every particle it calls unsound is caught here too.
     const double lo = 0.7 * rho0 * (1 + 1e-9), hi = 1.3 * rho0 * (1 - 1e-9);
+    const double x0 = domainX0_, x1 = domainX1_, z0 = domainZ0_;
+    const int* __restrict type = pa_.type.data();
+    const double* __restrict px = pa_.x.data(), * __restrict pz = pa_.z.data();
+    const double* __restrict pvx = pa_.vx.data(), * __restrict pvz = pa_.vz.data();
+    const double* __restrict prho = pa_.rho.data();
     const long suspects = reduceOverParticles(
         &stencil_, int(pa_.size()), 0L,
-        [&](int i) {
-            const double x = pa_.x[i], z = pa_.z[i], rho = pa_.rho[i];
-            const bool plausible = std::isfinite(z) && std::isfinite(pa_.vx[i]) &&
-                                   std::isfinite(pa_.vz[i]) && x >= domainX0_ && x <= domainX1_ &&
-                                   z >= domainZ0_ && rho > lo && rho < hi; // (false for any NaN)
-            return long(pa_.type[i] == 0 && !plausible);
+        [=](int i) {
+            const double x = px[i], z = pz[i], rho = prho[i];
+            const bool plausible = std::isfinite(z) && std::isfinite(pvx[i]) &&
+                                   std::isfinite(pvz[i]) && x >= x0 && x <= x1 && z >= z0 &&
+                                   rho > lo && rho < hi; // (false for any NaN)
+            return long(type[i] == 0 && !plausible);
         },
         std::plus<long>());
     if (suspects == 0) return {};
