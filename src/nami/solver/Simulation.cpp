@@ -392,12 +392,26 @@ void Simulation::symplecticEuler(double dt) {
     }
     densityRate();
     const double* __restrict D = D_.data();
-    forEachParticle(&stencil_, n, [=](int i) {
+    ThreadTeam::shared().run([&](int t, int threads) {
+        const auto [begin, end] = particleRange(&stencil_, n, t, threads);
+        advanceDensityAndPosition(begin, end, dt, type, D, vx, vz, rho, x, z);
+    });
+}
+
+// (a function of its own: its restrict parameters tell the compiler the seven arrays apart,
+// and it vectorises the loop; through a closure's pointers it took the loop as it was, too
+// many arrays to check for overlap at run time)
+void Simulation::advanceDensityAndPosition(int begin, int end, double dt,
+                                           const int* __restrict type, const double* __restrict D,
+                                           const double* __restrict vx, const double* __restrict vz,
+                                           double* __restrict rho, double* __restrict x,
+                                           double* __restrict z) {
+    for (int i = begin; i < end; ++i) {
         const double fluid = type[i] == 0 ? dt : 0.0;
         rho[i] += fluid * D[i];
         x[i] += fluid * vx[i];
         z[i] += fluid * vz[i];
-    });
+    }
 }
 
 void Simulation::saveStartOfStep() {

@@ -57,7 +57,9 @@ public:
     double paddleVelocity(double t) const;
     // x of the paddle's front particles now (rest position + displacement).
     double paddleFaceX() const { return faceRest_ + paddleDisplacement(time_); }
-    double absorptionDisplacement(double t) const { return absorber_ ? absorber_->displacement(t) : 0; }
+    double absorptionDisplacement(double t) const {
+        return absorber_ ? absorber_->displacement(t) : 0;
+    }
     // The drift that makes good the removed volume (VolumeCompensation); 0 without it.
     double compensationDisplacement(double t) const {
         return compensation_ ? compensation_->displacement(t) : 0;
@@ -74,7 +76,12 @@ public:
     // What removeMarked does with a particle.
     // (overWallsRemoval: splash thrown over the walls; booked 'removed otherwise' as a stray
     // is, and counted apart: the walls too low for the flow, not the flow going unstable)
-    enum Removal : char { notRemoved = 0, strayRemoval = 1, overtoppedRemoval = 2, overWallsRemoval = 3 };
+    enum Removal : char {
+        notRemoved = 0,
+        strayRemoval = 1,
+        overtoppedRemoval = 2,
+        overWallsRemoval = 3
+    };
     // The particle ledger: fluid in the domain + overtopped + removed otherwise = initial.
     struct Ledger {
         std::size_t initial = 0, inDomain = 0, overtopped = 0, removedOther = 0;
@@ -184,11 +191,11 @@ private:
     double wallsX0_ = -1e300, wallsX1_ = 1e300, wallTop_ = 1e300;     // the wall particles' extent
     double time_ = 0;
     std::shared_ptr<const PaddleMotion> paddle_;
-    std::vector<int> paddleIndex_;     // the paddle's particles in memory, and
-    std::vector<double> paddleRestX_;  // their rest positions (kept per paddle particle only)
+    std::vector<int> paddleIndex_;    // the paddle's particles in memory, and
+    std::vector<double> paddleRestX_; // their rest positions (kept per paddle particle only)
     std::unordered_map<std::int64_t, double> paddleRestById_;
-    void indexPaddle(); // paddleIndex_ and paddleRestX_ for the order in memory
-    double faceRest_ = 0;       // rest x of the paddle's front particles
+    void indexPaddle();   // paddleIndex_ and paddleRestX_ for the order in memory
+    double faceRest_ = 0; // rest x of the paddle's front particles
     std::unique_ptr<ActiveAbsorption> absorber_;
     std::unique_ptr<VolumeCompensation> compensation_;
     // Verlet cells: each particle's candidates are the 3 x 3 cells (of side radius + skin)
@@ -202,13 +209,17 @@ private:
     std::size_t removedOverWalls_ = 0; // of removedStray_
     void refreshNeighbours();
     void compact(const std::vector<std::size_t>& keep); // keeps only these, in this order
-    void buildNeighbours(); // from xBuild_, zBuild_
+    void buildNeighbours();                             // from xBuild_, zBuild_
     DampingZone damping_;
     void movePaddle(double t);
     long verletCount_ = 0;
 
     void interact(bool forces, bool density, bool releaseAtStepStart = false);
     void symplecticEuler(double dt);
+    // rho += dt D, r += dt v for the fluid particles among [begin, end)
+    static void advanceDensityAndPosition(int begin, int end, double dt, const int* type,
+                                          const double* D, const double* vx, const double* vz,
+                                          double* rho, double* x, double* z);
     void predictorCorrector(double dt);
     void verlet(double dt);
     void saveStartOfStep();
