@@ -136,7 +136,6 @@ public:
     double stableTimeStep() const;
 
     const Particles& particles() const { return pa_; }
-    Particles& particles() { return pa_; }
     const SimulationSettings& settings() const { return settings_; }
     const Kernel& kernel() const { return kernel_; }
     double maxSpeed() const;
