@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace nami {
 
@@ -158,6 +159,9 @@ public:
 
 private:
     bool wentOverTheWalls(std::size_t i) const; // (checkState's message, findStraySplash)
+    // The fluid particles (ids) checkState has seen beyond the walls' outer line above their
+    // top: splash gone over the walls (wentOverTheWalls).
+    mutable std::unordered_set<std::int64_t> seenOverTheWalls_;
     SimulationSettings settings_;
     Kernel kernel_;
     InteractionParams prm_;

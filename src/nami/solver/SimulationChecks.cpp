@@ -34,16 +34,31 @@ Simulation::StateCheck Simulation::checkState() const {
     const double* __restrict px = pa_.x.data(), * __restrict pz = pa_.z.data();
     const double* __restrict pvx = pa_.vx.data(), * __restrict pvz = pa_.vz.data();
     const double* __restrict prho = pa_.rho.data();
-    const long suspects = reduceOverParticles(
-        &stencil_, int(pa_.size()), 0L,
+    // (and whether any is beyond the walls' outer line above their top: seenOverTheWalls)
+    const double wallsX0 = wallsX0_, wallsX1 = wallsX1_, top = wallTop_;
+    struct Counts {
+        long suspects = 0, overTheWalls = 0;
+    };
+    const Counts counts = reduceOverParticles(
+        &stencil_, int(pa_.size()), Counts{},
         [=](int i) {
             const double x = px[i], z = pz[i], rho = prho[i];
             const bool plausible = std::isfinite(z) && std::isfinite(pvx[i]) &&
                                    std::isfinite(pvz[i]) && x >= x0 && x <= x1 && z >= z0 &&
                                    rho > lo && rho < hi; // (false for any NaN)
-            return long(type[i] == 0 && !plausible);
+            const bool fluid = type[i] == 0;
+            const bool over = (x < wallsX0 || x > wallsX1) && z > top;
+            return Counts{long(fluid && !plausible), long(fluid && over)};
         },
-        std::plus<long>());
+        [](Counts a, Counts b) {
+            return Counts{a.suspects + b.suspects, a.overTheWalls + b.overTheWalls};
+        });
+    if (counts.overTheWalls > 0) // (rare: splash flying over a tank's walls)
+        for (std::size_t i = 0; i < pa_.size(); ++i)
+            if (pa_.isFluid(i) && (pa_.x[i] < wallsX0_ || pa_.x[i] > wallsX1_) &&
+                pa_.z[i] > wallTop_)
+                seenOverTheWalls_.insert(pa_.id[i]);
+    const long suspects = counts.suspects;
     if (suspects == 0) return {};
     // The first unsound fluid particle in memory (the same one whatever the thread count).
     const long n = long(pa_.size());
@@ -149,9 +164,15 @@ std::vector<char> Simulation::findStraySplash(std::vector<std::string>& lines) c
 }
 
 // Whether fluid particle i, out of the domain sideways, left it over the top of the walls:
-// beyond them only gravity acts on it, so its flight traced back to the wall particles' outer
-// line says at what height it crossed that line.
+// seen beyond the wall particles' outer line above their top at some step (checkState);
+// else its flight traced back to that line, under gravity alone, says at what height it
+// crossed it (a particle that crossed it within a step, or before a restart). The trace
+// alone is not enough: beyond the walls a splash particle meets the rest of the splash and
+// the walls' outer face (the dam break in a tank lower than its run-up, dx 0.05: one went
+// over at z 2.1 m, the walls' top at 1.975, was thrown back against their outer face and out
+// again at 6.5 m/s, and its flight traced back crossed the line at 1.63 m: "through a wall").
 bool Simulation::wentOverTheWalls(std::size_t i) const {
+    if (seenOverTheWalls_.count(pa_.id[i])) return true;
     const double x = pa_.x[i], z = pa_.z[i], u = pa_.vx[i], w = pa_.vz[i];
     const double beyond = x > wallsX1_ ? x - wallsX1_ : x < wallsX0_ ? wallsX0_ - x : 0;
     if (!(beyond > 0) || !(std::abs(u) > 0)) return z > wallTop_;
