@@ -34,31 +34,32 @@ Simulation::StateCheck Simulation::checkState() const {
     const double* __restrict px = pa_.x.data(), * __restrict pz = pa_.z.data();
     const double* __restrict pvx = pa_.vx.data(), * __restrict pvz = pa_.vz.data();
     const double* __restrict prho = pa_.rho.data();
-    // (and whether any is beyond the walls' outer line above their top: seenOverTheWalls)
-    const double wallsX0 = wallsX0_, wallsX1 = wallsX1_, top = wallTop_;
-    struct Counts {
-        long suspects = 0, overTheWalls = 0;
-    };
-    const Counts counts = reduceOverParticles(
-        &stencil_, int(pa_.size()), Counts{},
+    const long suspects = reduceOverParticles(
+        &stencil_, int(pa_.size()), 0L,
         [=](int i) {
             const double x = px[i], z = pz[i], rho = prho[i];
             const bool plausible = std::isfinite(z) && std::isfinite(pvx[i]) &&
                                    std::isfinite(pvz[i]) && x >= x0 && x <= x1 && z >= z0 &&
                                    rho > lo && rho < hi; // (false for any NaN)
-            const bool fluid = type[i] == 0;
-            const bool over = (x < wallsX0 || x > wallsX1) && z > top;
-            return Counts{long(fluid && !plausible), long(fluid && over)};
+            return long(type[i] == 0 && !plausible);
         },
-        [](Counts a, Counts b) {
-            return Counts{a.suspects + b.suspects, a.overTheWalls + b.overTheWalls};
-        });
-    if (counts.overTheWalls > 0) // (rare: splash flying over a tank's walls)
+        std::plus<long>());
+    // Splash beyond the walls' outer line above their top (rare): each such particle is
+    // remembered as gone over the walls (wentOverTheWalls). (A loop of its own: folded into
+    // the one above, the test made that loop three times the instructions.)
+    const double wallsX0 = wallsX0_, wallsX1 = wallsX1_, top = wallTop_;
+    const long overTheWalls = reduceOverParticles(
+        &stencil_, int(pa_.size()), 0L,
+        [=](int i) {
+            const double x = px[i];
+            return long((type[i] == 0) & ((x < wallsX0) | (x > wallsX1)) & (pz[i] > top));
+        },
+        std::plus<long>());
+    if (overTheWalls > 0)
         for (std::size_t i = 0; i < pa_.size(); ++i)
             if (pa_.isFluid(i) && (pa_.x[i] < wallsX0_ || pa_.x[i] > wallsX1_) &&
                 pa_.z[i] > wallTop_)
                 seenOverTheWalls_.insert(pa_.id[i]);
-    const long suspects = counts.suspects;
     if (suspects == 0) return {};
     // The first unsound fluid particle in memory (the same one whatever the thread count).
     const long n = long(pa_.size());
