@@ -48,18 +48,16 @@ Simulation::StateCheck Simulation::checkState() const {
     // remembered as gone over the walls (wentOverTheWalls). (A loop of its own: folded into
     // the one above, the test made that loop three times the instructions.)
     const double wallsX0 = wallsX0_, wallsX1 = wallsX1_, top = wallTop_;
+    auto flyingOver = [=](int i) { // (no branch: the loop stays short)
+        const double x = px[i];
+        return (type[i] == 0) & ((x < wallsX0) | (x > wallsX1)) & (pz[i] > top);
+    };
     const long overTheWalls = reduceOverParticles(
-        &stencil_, int(pa_.size()), 0L,
-        [=](int i) {
-            const double x = px[i];
-            return long((type[i] == 0) & ((x < wallsX0) | (x > wallsX1)) & (pz[i] > top));
-        },
+        &stencil_, int(pa_.size()), 0L, [=](int i) { return long(flyingOver(i)); },
         std::plus<long>());
     if (overTheWalls > 0)
-        for (std::size_t i = 0; i < pa_.size(); ++i)
-            if (pa_.isFluid(i) && (pa_.x[i] < wallsX0_ || pa_.x[i] > wallsX1_) &&
-                pa_.z[i] > wallTop_)
-                seenOverTheWalls_.insert(pa_.id[i]);
+        for (int i = 0; i < int(pa_.size()); ++i)
+            if (flyingOver(i)) seenOverTheWalls_.insert(pa_.id[std::size_t(i)]);
     if (suspects == 0) return {};
     // The first unsound fluid particle in memory (the same one whatever the thread count).
     const long n = long(pa_.size());
