@@ -19,6 +19,7 @@
 #include <cstring>
 #include <immintrin.h>
 #include <type_traits>
+#include <utility>
 
 namespace nami {
 
@@ -105,16 +106,20 @@ template <class T> inline T differenceLanes(double a, const double* p) {
     }
 }
 
-// v in every lane.
+// v in every lane: one broadcast instruction, from the vector's initializer with v in each
+// element (what the intrinsics' set1 do). (T{} + v was an addition, 0 + v, and then a
+// broadcast; a loop storing v lane by lane GCC 12 made, for AVX-512's eight doubles, eight
+// broadcasts each under a one-lane mask, ~16 instructions a value: with the dozen values a
+// pair pass splats per particle, 10-15 % of the density pass on a Zen 4.)
+template <class T, std::size_t... Lane>
+inline T splatOf(ScalarOf<T> v, std::index_sequence<Lane...>) {
+    return T{((void)Lane, v)...};
+}
 template <class T> inline T splat(ScalarOf<T> v) {
-    if constexpr (lanesIn<T> == 1) {
+    if constexpr (lanesIn<T> == 1)
         return v;
-    } else { // (one broadcast; T{} + v was an addition, 0 + v, and then one)
-        T r;
-        for (int l = 0; l < lanesIn<T>; ++l)
-            r[l] = v;
-        return r;
-    }
+    else
+        return splatOf<T>(v, std::make_index_sequence<std::size_t(lanesIn<T>)>{});
 }
 
 // A value every block of a particle's pair loop uses, splat once per particle: as<T>(b) is the
@@ -169,10 +174,12 @@ inline double maxLanes(double a, double b) {
 }
 // (Lanes and FloatLanes: the instructions, which are a > b ? a : b and a < b ? a : b exactly,
 // NaNs and signed zeros alike, where GCC makes the selects a comparison and a blend, or an
-// and with b = 0: two operations in the kernels' inner loops)
+// and with b = 0: two operations in the kernels' inner loops. AVX-512's through the masked
+// form with every lane taken: the same instruction, where GCC 12's plain _mm512_max_pd
+// passes an undefined vector that -Wmaybe-uninitialized reports at every use.)
 inline Lanes maxLanes(Lanes a, Lanes b) {
 #if defined(__AVX512F__)
-    return Lanes(_mm512_max_pd(__m512d(a), __m512d(b)));
+    return Lanes(_mm512_mask_max_pd(__m512d(a), 0xff, __m512d(a), __m512d(b)));
 #elif defined(__AVX__)
     return Lanes(_mm256_max_pd(__m256d(a), __m256d(b)));
 #else
@@ -197,7 +204,7 @@ inline double minLanes(double a, double b) {
 }
 inline Lanes minLanes(Lanes a, Lanes b) {
 #if defined(__AVX512F__)
-    return Lanes(_mm512_min_pd(__m512d(a), __m512d(b)));
+    return Lanes(_mm512_mask_min_pd(__m512d(a), 0xff, __m512d(a), __m512d(b)));
 #elif defined(__AVX__)
     return Lanes(_mm256_min_pd(__m256d(a), __m256d(b)));
 #else
