@@ -131,14 +131,16 @@ TEST(CellStencil, BlocksTakeEachCandidateOnce) {
 // Each pair of candidates is visited once, from the particle lower in memory: its later
 // blocks take (weight 1) only candidates after it, and between them every pair within
 // the radius once; a candidate taken from past a run's end (Runs::openEnded) lies beyond
-// the radius. Wide and tall domains, sets of 3 to 900 (the end of memory reached by
+// the radius. Wide and tall domains, sets of 3 to 1,600 (the end of memory reached by
 // blocks of the last particles, and sets smaller than a block), and a layer five cells
 // thin (each run a whole line of cells, the next line's first particles beside it).
 template <class V> void checkLaterBlocksTakeEachPairOnce() {
     const double radius = 0.04;
     for (const auto& [n, w, hgt] :
          {std::tuple{3, 0.05, 0.05}, std::tuple{9, 0.1, 0.03}, std::tuple{500, 1.0, 0.2},
-          std::tuple{900, 0.3, 1.5}, std::tuple{400, 2.0, 0.09}}) {
+          std::tuple{900, 0.3, 1.5}, std::tuple{400, 2.0, 0.09}, std::tuple{1600, 0.4, 0.8}}) {
+        // particles per cell (of side radius / 2): water has ~4 at h = 2 dx
+        const double perCell = n * (radius / 2) * (radius / 2) / (w * hgt);
         const Particles pa = scattered(n, w, hgt, radius, 17u + unsigned(n));
         CellStencil stencil;
         stencil.build(pa.x, pa.z, pa.type, radius);
@@ -173,7 +175,11 @@ template <class V> void checkLaterBlocksTakeEachPairOnce() {
                 }
             });
         }
-        if (n >= 500) {
+        // Where the cells hold two or more particles (as water does), most runs are open-ended.
+        // (In the sparser sets the maxLaneCount - 1 particles after a run often reach into the
+        // next line's first cells: at one particle a cell, 351 of 500 runs are open-ended
+        // with four lanes, 15 with AVX-512's eight.)
+        if (perCell >= 1.5) {
             EXPECT_GT(openEnded, n / 2) << n << " particles: few open-ended runs";
         }
         for (int a = 0; a < n; ++a)
