@@ -250,16 +250,20 @@ inline FloatLanes sqrtLanes(FloatLanes x) {
     return r;
 }
 
-// The sum of the lanes, in lane order (a fixed order: the result does not depend on the
-// instruction set).
+// The sum of the lanes in a fixed tree, halves added, then their halves (the order depends on
+// the lane count alone). (In lane order, one addition after the other, a particle's three to
+// five sums at the end of a pair pass were a chain of 7 dependent additions each on AVX-512:
+// ~12 % of the density pass's samples on a Zen 4; the tree takes 3.)
 inline double sumLanes(double x) {
     return x;
 }
-inline double sumLanes(Lanes x) {
-    double s = 0;
-    for (int l = 0; l < laneCount; ++l)
-        s += x[l];
-    return s;
+inline double sumLanes(Lanes x) { // (halves added, then their halves: a fixed tree)
+    for (int half = laneCount / 2; half >= 1; half /= 2) {
+        const Lanes y = x;
+        for (int l = 0; l < half; ++l)
+            x[l] += y[l + half];
+    }
+    return x[0];
 }
 // (single-precision lanes: the last two added in double)
 inline double sumLanes(float x) {
