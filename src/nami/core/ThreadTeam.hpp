@@ -53,18 +53,23 @@ private:
     void adaptSpins();               // spinsBeforeSleep for the cores' present use
 
     std::vector<std::thread> workers_;
-    int threads_ = 1;                     // of the current run: workers_.size() + 1
-    std::atomic<bool> busy_{false};       // a run in progress
-    std::atomic<unsigned> generation_{0}; // one more at each run (and at the workers' stop)
-    std::atomic<int> finished_{0};        // workers done with the current run
-    std::atomic<int> arrived_{0};         // at the current barrier
-    std::atomic<unsigned> barrierGeneration_{0};
+    std::atomic<bool> busy_{false}; // a run in progress
+    // What a run posts to the workers, on one cache line: the workers read it all once the
+    // generation moves. What they post back, and each barrier's counts, on lines of their
+    // own: a line the workers write while the caller reads the next run's job from it would
+    // cross between the cores once more per run.
+    // (generation_: one more at each run, and at the workers' stop)
+    alignas(64) std::atomic<unsigned> generation_{0};
     bool stop_ = false;
     Job job_ = nullptr;
     void* body_ = nullptr;
-    std::vector<std::exception_ptr> errors_; // per thread
-    int usableCores_ = 1;                    // at the last resize
-    bool coresShared_ = false;               // the caller queued for its core lately
+    int threads_ = 1;                          // of the current run: workers_.size() + 1
+    alignas(64) std::atomic<int> finished_{0}; // workers done with the current run
+    alignas(64) std::atomic<int> arrived_{0};  // at the current barrier
+    alignas(64) std::atomic<unsigned> barrierGeneration_{0};
+    alignas(64) std::vector<std::exception_ptr> errors_; // per thread (a line on from the counts)
+    int usableCores_ = 1;                                // at the last resize
+    bool coresShared_ = false;                           // the caller queued for its core lately
     unsigned runsSinceProbe_ = 0;
     std::chrono::steady_clock::time_point probedAt_{};
     RunQueueDelay queueDelay_; // the caller's (the thread that runs the team)
