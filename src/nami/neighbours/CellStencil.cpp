@@ -37,8 +37,12 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
     std::vector<int>& fluidBefore = countBefore_;
     fluidBefore.resize(std::size_t(n) + 1);
     fluidBefore[0] = 0;
-    for (long i = 0; i < n; ++i)
-        fluidBefore[std::size_t(i) + 1] = fluidBefore[std::size_t(i)] + (type[std::size_t(i)] == 0);
+    walls_.clear();
+    for (long i = 0; i < n; ++i) {
+        const bool fluid = type[std::size_t(i)] == 0;
+        fluidBefore[std::size_t(i) + 1] = fluidBefore[std::size_t(i)] + fluid;
+        if (!fluid) walls_.push_back(int(i));
+    }
     cellHasFluid_.resize(cellRuns_.size()), cellHasWall_.resize(cellRuns_.size());
     threadLoop(long(cellRuns_.size()), [&](long c) {
         const Runs& r = cellRuns_[std::size_t(c)];

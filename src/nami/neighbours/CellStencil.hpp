@@ -85,6 +85,9 @@ public:
     // Whether any fluid particle is among them (a wall particle without one, far from the
     // water, has nothing to sum).
     bool fluidAmong(std::size_t i) const { return cellHasFluid_[std::size_t(cellOf_[i])] != 0; }
+    // The wall particles, in memory order (the wall pressure's loop: 30 % of a tank's
+    // particles, where a loop over all of them spent a fifth of that pass passing fluid by).
+    const std::vector<int>& walls() const { return walls_; }
     // Whether any wall particle is among them (none: no pair of particle i's involves a wall).
     bool wallAmong(std::size_t i) const { return cellHasWall_[std::size_t(cellOf_[i])] != 0; }
     std::size_t size() const { return cellOf_.size(); }
@@ -112,6 +115,7 @@ public:
         std::vector<int>().swap(bands_);
         std::vector<double>().swap(bandWorkBefore_);
         std::vector<int>().swap(countBefore_);
+        std::vector<int>().swap(walls_);
     }
 
 private:
@@ -124,6 +128,7 @@ private:
     std::vector<int> bands_;
     std::vector<double> bandWorkBefore_;
     std::vector<int> countBefore_; // the builds' scratch, kept for the next build
+    std::vector<int> walls_;
     mutable BandBalance balance_;
     void buildBands(const CellList& cells);
 };

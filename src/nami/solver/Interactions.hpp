@@ -99,15 +99,19 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
     // Each thread over its particleRange: the walls beside the water its passes visit, in
     // its core's caches (dam break dx 0.02, 2 threads: 0.44 s in all with the walls handed
     // out in chunks of 64, 0.28 s so; one thread 0.47 s).
+    // Over the stencil's list of the wall particles (those of the thread's range).
     ThreadTeam& team = ThreadTeam::shared();
+    const std::vector<int>& walls = cells.walls();
     team.run([&](int t, int threads) {
         const auto [begin, end] = particleRange(&cells, n, t, threads);
+        const auto first = std::lower_bound(walls.begin(), walls.end(), begin);
+        const auto last = std::lower_bound(first, walls.end(), end);
         auto extrapolateHere = extrapolate;
-        for (int w = begin; w < end; ++w)
-            extrapolateHere(w);
+        for (auto w = first; w != last; ++w)
+            extrapolateHere(*w);
         team.barrier();
-        for (int w = begin; w < end; ++w)
-            if (type[w] != 0) pa.p[w] = newP[w], pa.rho[w] = prm.eos.density(newP[w]);
+        for (auto w = first; w != last; ++w)
+            pa.p[*w] = newP[*w], pa.rho[*w] = prm.eos.density(newP[*w]);
     });
 }
 
