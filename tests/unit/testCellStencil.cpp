@@ -175,7 +175,7 @@ template <class V> void checkLaterBlocksTakeEachPairOnce() {
                 }
             });
         }
-        // Where the cells hold two or more particles (as water does), most runs are open-ended.
+        // Where the cells hold 1.5 particles or more (water: ~4), most runs are open-ended.
         // (In the sparser sets the maxLaneCount - 1 particles after a run often reach into the
         // next line's first cells: at one particle a cell, 351 of 500 runs are open-ended
         // with four lanes, 15 with AVX-512's eight.)

@@ -257,7 +257,7 @@ inline FloatLanes sqrtLanes(FloatLanes x) {
 inline double sumLanes(double x) {
     return x;
 }
-inline double sumLanes(Lanes x) { // (halves added, then their halves: a fixed tree)
+inline double sumLanes(Lanes x) {
     for (int half = laneCount / 2; half >= 1; half /= 2) {
         const Lanes y = x;
         for (int l = 0; l < half; ++l)

@@ -67,9 +67,8 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
     const std::uint8_t* __restrict fluidFlags = cells.fluidFlags();
     // (pointers and the kernel captured by value, the closure copied into each thread: loads
     // the compiler keeps in registers, where through references it reloaded them a block)
-    auto extrapolate = [=, &cells, &prm](int w) {
-        if (type[w] == 0) return;
-        if (!cells.fluidAmong(std::size_t(w))) { // dry: as with no fluid within the kernel
+    auto extrapolate = [=, &cells, &prm](int w) { // (w a wall particle: CellStencil::walls())
+        if (!cells.fluidAmong(std::size_t(w))) {  // dry: as with no fluid within the kernel
             newP[w] = 0;
             return;
         }
@@ -96,10 +95,9 @@ void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel
         }
         newP[w] = pw;
     };
-    // Each thread over its particleRange: the walls beside the water its passes visit, in
-    // its core's caches (dam break dx 0.02, 2 threads: 0.44 s in all with the walls handed
-    // out in chunks of 64, 0.28 s so; one thread 0.47 s).
-    // Over the stencil's list of the wall particles (those of the thread's range).
+    // Each thread over the walls of its particleRange (CellStencil::walls()): those beside
+    // the water its passes visit, in its core's caches (dam break dx 0.02, 2 threads: 0.44 s
+    // in all with the walls handed out in chunks of 64, 0.28 s so; one thread 0.47 s).
     ThreadTeam& team = ThreadTeam::shared();
     const std::vector<int>& walls = cells.walls();
     team.run([&](int t, int threads) {
