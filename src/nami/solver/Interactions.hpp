@@ -268,8 +268,11 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     // kernel.)
     const bool fillFactors = f.pending != nullptr;
     const auto fill = f.filler(pa);
-    forEachParticle(&cells, n, [=, &cells](int a) {
-        if (fillFactors) fill(a); // (a's own factors: the loop reads no other's)
+    // (in double precision the factors first, over the thread's particles in vectorised
+    // loops, then the rest; in single also the state's copies, per particle)
+    constexpr bool fillAhead = std::is_same_v<S, double>;
+    auto prologue = [=, &cells](int a) {
+        if (fillFactors && !fillAhead) fill(a); // (a's own factors: the loop reads no other's)
         const bool drop =
             type[a] == 0 && p[a] < 0 &&
             !hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluidD, radius2);
@@ -279,6 +282,13 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
             for (int k = 0; k < 5; ++k)
                 gb[k][a] = 0;
         state.fill(a);
+    };
+    ThreadTeam::shared().run([&](int t, int threads) {
+        const auto [begin, end] = particleRange(&cells, n, t, threads);
+        if (fillFactors && fillAhead) fill(begin, end);
+        auto local = prologue; // (copied into the thread's frame, as forEachParticle does)
+        for (int a = begin; a < end; ++a)
+            local(a);
     });
     f.pending = nullptr;
 
@@ -487,11 +497,19 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     S* __restrict sum = sumsInPrecision(D, f.sum);
     const bool fillFactors = f.pending != nullptr;
     const auto fill = f.filler(pa);
-    forEachParticle(&cells, n, [=](int a) {
-        if (fillFactors) fill(a); // (a's own factors: the loop reads no other's)
-        sum[a] = 0;
-        state.fill(a);
-    });
+    if constexpr (std::is_same_v<S, double>) { // (no copies of the state to fill)
+        ThreadTeam::shared().run([&](int t, int threads) {
+            const auto [begin, end] = particleRange(&cells, n, t, threads);
+            if (fillFactors) fill(begin, end);
+            std::fill(sum + begin, sum + end, 0.0);
+        });
+    } else {
+        forEachParticle(&cells, n, [=](int a) {
+            if (fillFactors) fill(a); // (a's own factors: the loop reads no other's)
+            sum[a] = 0;
+            state.fill(a);
+        });
+    }
     f.pending = nullptr;
 
     forEachInBands(

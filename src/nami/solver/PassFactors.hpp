@@ -51,6 +51,23 @@ template <class S> struct ParticleFactorsOf {
             pOverRho2[a] = S(p[a] * invRho * invRho);
             if (withSoundSpeed) soundSpeed[a] = S(eos.soundSpeed(rho[a]));
         }
+        // The same for the particles [begin, end), in loops the compiler vectorises (as
+        // DensityRateFactorsOf::Filler's).
+        void operator()(int begin, int end) const {
+            fillVolumes(begin, end, m, rho, p, volume, pOverRho2);
+            if (!withSoundSpeed) return;
+            for (int a = begin; a < end; ++a)
+                soundSpeed[a] = S(eos.soundSpeed(rho[a]));
+        }
+        static void fillVolumes(int begin, int end, const double* __restrict m,
+                                const double* __restrict rho, const double* __restrict p,
+                                S* __restrict volume, S* __restrict pOverRho2) {
+            for (int a = begin; a < end; ++a) {
+                const double invRho = 1 / rho[a];
+                volume[a] = S(m[a] * invRho);
+                pOverRho2[a] = S(p[a] * invRho * invRho);
+            }
+        }
     };
     Filler filler(const Particles& pa) {
         return {pa.m.data(),
@@ -102,6 +119,33 @@ template <class S> struct DensityRateFactorsOf {
             if (!hydrostatic) return;
             const double c = eos.soundSpeed(rho[a]);
             rhoOverC2[a] = S(rho[a] / (c * c));
+        }
+        // The same for the particles [begin, end), in loops the compiler vectorises (per
+        // particle, the branches on the settings and the power's kept them scalar).
+        void operator()(int begin, int end) const {
+            fillWeights(begin, end, type, m, rho, diffusionWeight);
+            if (!hydrostatic) return;
+            if (eos.wholeGamma == 7)
+                fillRhoOverC2Gamma7(begin, end, rho, eos.rho0, eos.c0, rhoOverC2);
+            else
+                for (int a = begin; a < end; ++a) {
+                    const double c = eos.soundSpeed(rho[a]);
+                    rhoOverC2[a] = S(rho[a] / (c * c));
+                }
+        }
+        static void fillWeights(int begin, int end, const int* __restrict type,
+                                const double* __restrict m, const double* __restrict rho,
+                                S* __restrict weight) {
+            for (int a = begin; a < end; ++a)
+                weight[a] = S(type[a] == 0 ? m[a] / rho[a] : 0.0);
+        }
+        // (c = c0 x^3 as TaitEos::soundSpeed forms it for gamma 7: the same bits)
+        static void fillRhoOverC2Gamma7(int begin, int end, const double* __restrict rho,
+                                        double rho0, double c0, S* __restrict rhoOverC2) {
+            for (int a = begin; a < end; ++a) {
+                const double x = rho[a] / rho0, c = c0 * (x * (x * x));
+                rhoOverC2[a] = S(rho[a] / (c * c));
+            }
         }
     };
     Filler filler(const Particles& pa) {
