@@ -45,12 +45,7 @@ template <class S> struct ParticleFactorsOf {
         S *volume, *pOverRho2, *soundSpeed;
         TaitEos eos;
         bool withSoundSpeed;
-        void operator()(int a) const {
-            const double invRho = 1 / rho[a];
-            volume[a] = S(m[a] * invRho);
-            pOverRho2[a] = S(p[a] * invRho * invRho);
-            if (withSoundSpeed) soundSpeed[a] = S(eos.soundSpeed(rho[a]));
-        }
+        void operator()(int a) const { (*this)(a, a + 1); }
         // The same for the particles [begin, end), in loops the compiler vectorises (as
         // DensityRateFactorsOf::Filler's).
         void operator()(int begin, int end) const {
@@ -114,12 +109,7 @@ template <class S> struct DensityRateFactorsOf {
         S *diffusionWeight, *rhoOverC2;
         TaitEos eos;
         bool hydrostatic;
-        void operator()(int a) const {
-            diffusionWeight[a] = S(type[a] == 0 ? m[a] / rho[a] : 0.0);
-            if (!hydrostatic) return;
-            const double c = eos.soundSpeed(rho[a]);
-            rhoOverC2[a] = S(rho[a] / (c * c));
-        }
+        void operator()(int a) const { (*this)(a, a + 1); }
         // The same for the particles [begin, end), in loops the compiler vectorises (per
         // particle, the branches on the settings and the power's kept them scalar).
         void operator()(int begin, int end) const {
@@ -139,11 +129,11 @@ template <class S> struct DensityRateFactorsOf {
             for (int a = begin; a < end; ++a)
                 weight[a] = S(type[a] == 0 ? m[a] / rho[a] : 0.0);
         }
-        // (c = c0 x^3 as TaitEos::soundSpeed forms it for gamma 7: the same bits)
+        // (c = c0 x^3, TaitEos::soundSpeed for gamma 7, with the power's exponent a constant)
         static void fillRhoOverC2Gamma7(int begin, int end, const double* __restrict rho,
                                         double rho0, double c0, S* __restrict rhoOverC2) {
             for (int a = begin; a < end; ++a) {
-                const double x = rho[a] / rho0, c = c0 * (x * (x * x));
+                const double c = c0 * TaitEos::wholePower(rho[a] / rho0, 3);
                 rhoOverC2[a] = S(rho[a] / (c * c));
             }
         }
