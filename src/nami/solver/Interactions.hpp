@@ -266,13 +266,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     // along the vertical seawall's crest at dx 0.04, within its first layer, and was drawn
     // 1.2 dx into the wall at its edge. (Its pairs with fluid particles lie beyond the
     // kernel.)
-    const bool fillFactors = f.pending != nullptr;
-    const auto fill = f.filler(pa);
-    // (in double precision the factors first, over the thread's particles in vectorised
-    // loops, then the rest; in single also the state's copies, per particle)
-    constexpr bool fillAhead = std::is_same_v<S, double>;
     auto prologue = [=, &cells](int a) {
-        if (fillFactors && !fillAhead) fill(a); // (a's own factors: the loop reads no other's)
         const bool drop =
             type[a] == 0 && p[a] < 0 &&
             !hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluidD, radius2);
@@ -283,13 +277,7 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                 gb[k][a] = 0;
         state.fill(a);
     };
-    ThreadTeam::shared().run([&](int t, int threads) {
-        const auto [begin, end] = particleRange(&cells, n, t, threads);
-        if (fillFactors && fillAhead) fill(begin, end);
-        auto local = prologue; // (copied into the thread's frame, as forEachParticle does)
-        for (int a = begin; a < end; ++a)
-            local(a);
-    });
+    fillFactorsThen<!single>(cells, n, f.pending != nullptr, f.filler(pa), prologue);
     f.pending = nullptr;
 
     forEachInBands(
@@ -495,21 +483,12 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
     constexpr bool diffusion = Diffusion != DiffusionTerm::None;
     // (the sums of the kernel gradient's shape times the pair's term, scaled at the end)
     S* __restrict sum = sumsInPrecision(D, f.sum);
-    const bool fillFactors = f.pending != nullptr;
-    const auto fill = f.filler(pa);
-    if constexpr (std::is_same_v<S, double>) { // (no copies of the state to fill)
-        ThreadTeam::shared().run([&](int t, int threads) {
-            const auto [begin, end] = particleRange(&cells, n, t, threads);
-            if (fillFactors) fill(begin, end);
-            std::fill(sum + begin, sum + end, 0.0);
-        });
-    } else {
-        forEachParticle(&cells, n, [=](int a) {
-            if (fillFactors) fill(a); // (a's own factors: the loop reads no other's)
-            sum[a] = 0;
-            state.fill(a);
-        });
-    }
+    auto prologue = [=](int a) {
+        sum[a] = 0;
+        state.fill(a);
+    };
+    fillFactorsThen<std::is_same_v<S, double>>(cells, n, f.pending != nullptr, f.filler(pa),
+                                               prologue);
     f.pending = nullptr;
 
     forEachInBands(
