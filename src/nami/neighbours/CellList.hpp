@@ -4,6 +4,8 @@
 // Cells are numbered along the domain's shorter side first (down a column of a flume),
 // so the 3 x 3 cells around a particle are three runs of consecutive cells, each a short
 // run of particles once memory is in cell order: neighbours are near in memory too.
+#include "nami/core/ThreadTeam.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -56,6 +58,26 @@ public:
     // one range of consecutive entries of sorted(): line k is [lineStart(k), lineStart(k+1)).
     int lineCount() const { return columnMajor_ ? nx_ : nz_; }
     int lineStart(int k) const { return cellStart_[std::size_t(k * (columnMajor_ ? nz_ : nx_))]; }
+    // The cells [first, end) thread t of 'threads' takes in a loop over the cells
+    // (forEachCellInShares): those holding its equal share of the particles, split at the
+    // cells where the particles' equal chunks begin. Equal chunks of cells gave one thread
+    // the water and the other the air: the rebuild's loops over cells (the sort within each
+    // cell, the stencil's runs, the open-ended runs) took 2.3 times as long on one thread
+    // as on the other (dam break dx 0.02, 2 threads).
+    struct CellShare {
+        int first, end;
+    };
+    CellShare cellShare(int t, int threads) const {
+        const int cells = int(cellStart_.size()) - 1;
+        auto start = [&](int thread) { // the cell that holds the first particle of the share
+            if (thread == 0) return 0;
+            if (thread == threads) return cells;
+            const long particle = long(cellStart_.back()) * thread / threads;
+            const auto after = std::upper_bound(cellStart_.begin(), cellStart_.end(), particle);
+            return std::min(cells, int(after - cellStart_.begin()) - 1);
+        };
+        return {start(t), start(t + 1)};
+    }
 
 private:
     double x0_ = 0, z0_ = 0, invSize_ = 1;
@@ -64,6 +86,15 @@ private:
     std::vector<int> cellStart_, sorted_;
     std::vector<int> cellIndex_, fill_; // build()'s scratch, kept for the next build
 };
+
+// body(c) for every cell c, each thread over its cellShare.
+template <class Body> void forEachCellInShares(const CellList& cells, Body&& body) {
+    ThreadTeam::shared().run([&](int t, int threads) {
+        const auto [first, end] = cells.cellShare(t, threads);
+        for (int c = first; c < end; ++c)
+            body(c);
+    });
+}
 
 // NeighbourList: for each particle, the particles within 'radius' (compressed rows).
 // Pairs between two non-fluid particles are left out: no physics needs them.

@@ -25,13 +25,13 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
     auto holdsParticles = [&](int c) {
         return cellStart[std::size_t(c) + 1] > cellStart[std::size_t(c)];
     };
-    threadLoop(cells.nx(), [&](long ix) {
-        for (int iz = 0; iz < cells.nz(); ++iz) {
-            const int c = cells.cellIndex(int(ix), iz);
-            Runs& r = cellRuns_[std::size_t(c)];
-            r.count =
-                holdsParticles(c) ? cells.stencilRuns(int(ix), iz, reach, r.first, r.last) : 0;
-        }
+    forEachCellInShares(cells, [&](int c) {
+        Runs& r = cellRuns_[std::size_t(c)];
+        r.count = 0;
+        if (!holdsParticles(c)) return;
+        int ix, iz;
+        cells.cellCoordsOf(c, ix, iz);
+        r.count = std::int16_t(cells.stencilRuns(ix, iz, reach, r.first, r.last));
     });
     // Fluid particles before each place in memory, to tell the cells with fluid in reach.
     std::vector<int>& fluidBefore = countBefore_;
@@ -44,7 +44,7 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
         if (!fluid) walls_.push_back(int(i));
     }
     cellHasFluid_.resize(cellRuns_.size()), cellHasWall_.resize(cellRuns_.size());
-    threadLoop(long(cellRuns_.size()), [&](long c) {
+    forEachCellInShares(cells, [&](int c) {
         const Runs& r = cellRuns_[std::size_t(c)];
         int fluid = 0, all = 0;
         for (int k = 0; k < r.count; ++k) {
@@ -73,21 +73,25 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
         [](bool a, bool b) { return a || b; });
     if (disordered)
         throw std::logic_error("CellStencil::build: the particles are not in cell order");
-    // Runs::openEnded: the particles after each run's end far enough from the cell.
-    threadLoop(long(cellRuns_.size()), [&](long c) {
+    // Runs::openEnded: the particles after each run's end far enough from the cell. Asked
+    // once per cell they lie in (the rest of that cell's particles give the same answer):
+    // the cells' coordinates, divisions, were most of the rebuild's time.
+    forEachCellInShares(cells, [&](int c) {
         Runs& r = cellRuns_[std::size_t(c)];
         int ix, iz;
-        cells.cellCoordsOf(int(c), ix, iz);
+        cells.cellCoordsOf(c, ix, iz);
         bool open = r.count > 0;
         for (int k = 0; k < r.count && open; ++k)
-            for (int i = r.last[k]; i < r.last[k] + maxLaneCount - 1 && open; ++i) {
+            for (int i = r.last[k]; i < r.last[k] + maxLaneCount - 1 && open;) {
                 if (i >= n) {
                     open = false;
                     break;
                 }
+                const int d = cellOf_[std::size_t(i)];
                 int jx, jz;
-                cells.cellCoordsOf(cellOf_[std::size_t(i)], jx, jz);
+                cells.cellCoordsOf(d, jx, jz);
                 open = std::max(std::abs(jx - ix), std::abs(jz - iz)) > reach;
+                i = cellStart[std::size_t(d) + 1]; // (past cell d's particles)
             }
         r.openEnded = open;
     });

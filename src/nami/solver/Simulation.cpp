@@ -81,9 +81,8 @@ void Simulation::buildNeighbours() {
     std::vector<int>& order = cells.sorted(); // (sorted by id within each cell below)
     {
         const auto& cs = cells.cellStart();
-        const int nCells = int(cs.size()) - 1;
         const std::int64_t* id = pa_.id.data();
-        threadLoop(nCells, [&](long c) {
+        forEachCellInShares(cells, [&](int c) {
             std::sort(order.begin() + cs[std::size_t(c)], order.begin() + cs[std::size_t(c) + 1],
                       [id](int a, int b) { return id[a] < id[b]; });
         });
