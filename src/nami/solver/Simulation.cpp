@@ -52,15 +52,10 @@ void Simulation::refreshNeighbours() {
         stencil_.build(xBuild_, zBuild_, pa_.type, kernelRadius(kernel_) + skin_);
     listReleased_ = false;
     if (listValid_) {
-        const double* __restrict x = pa_.x.data(), * __restrict z = pa_.z.data();
-        const double* __restrict x0 = xBuild_.data(), * __restrict z0 = zBuild_.data();
-        const double maxMove2 = reduceOverParticles(
-            &stencil_, int(pa_.size()), 0.0,
-            [=](int i) {
-                const double dx = x[i] - x0[i], dz = z[i] - z0[i];
-                return dx * dx + dz * dz;
-            },
-            largest);
+        // (the summary from the step's end; dropped, as the step goes on to move the
+        // particles. The paddle's particles moved since: asked apart.)
+        const double maxMove2 = std::max(summary().maxMove2, paddleMove2());
+        dropSummary();
         if (4 * maxMove2 < skin_ * skin_) return;
     }
     xBuild_ = pa_.x; // (into the old build positions' storage: no second copy in memory)
@@ -75,6 +70,7 @@ void Simulation::refreshNeighbours() {
 // order memory had: a restarted run that builds from the same origin (NeighbourOrigin)
 // sums as this one.
 void Simulation::buildNeighbours() {
+    dropSummary(); // (the moves are counted from this build on)
     const double radius = kernelRadius(kernel_) + skin_;
     CellList& cells = cells_;
     cells.build(xBuild_, zBuild_, CellStencil::cellSize(radius));
@@ -164,18 +160,15 @@ void Simulation::compact(const std::vector<std::size_t>& keep) {
     pa_.permute(keep, permuteScratch_, alongside); // a permutation onto a subset: compaction
     indexPaddle();
     listValid_ = false;
+    dropSummary();
 }
 
 Simulation::Ledger Simulation::ledger() const {
     Ledger l;
     l.initial = initialFluid_;
-    // Counted afresh (the ledger's check must not trust a counter kept alongside), in
-    // parallel: this runs every step.
-    const int* __restrict type = pa_.type.data();
-    const long fluid = reduceOverParticles(
-        &stencil_, int(pa_.size()), 0L,
-        [=](int i) { return long(type[i] == int(ParticleType::Fluid)); }, std::plus<long>());
-    l.inDomain = std::size_t(fluid);
+    // Counted afresh (the ledger's check must not trust a counter kept alongside): the
+    // summary's count of the state as it is.
+    l.inDomain = std::size_t(summary().fluid);
     l.overtopped = overtopped_;
     l.removedOther = removedStray_; // stray splash (and splash thrown over the walls)
     return l;
@@ -305,6 +298,7 @@ void Simulation::setPaddle(std::shared_ptr<const PaddleMotion> motion, const Par
     paddleAcceleration_ = 0;
     indexPaddle();
     if (paddle_) movePaddle(time_);
+    dropSummary();
 }
 
 void Simulation::indexPaddle() {
@@ -366,6 +360,17 @@ void Simulation::step(double dt) {
         absorber_->update(pa_, time_, faceRest_ + paddleDisplacement(time_), *paddle_);
     movePaddle(time_);
     if (damping_.active()) damping_.apply(pa_, dt);
+    summary(); // (what the time loop asks next, in one loop: StateSummary)
+}
+
+double Simulation::paddleMove2() const {
+    double largestMove2 = 0;
+    for (const int i : paddleIndex_) {
+        const double dx = pa_.x[std::size_t(i)] - xBuild_[std::size_t(i)],
+                     dz = pa_.z[std::size_t(i)] - zBuild_[std::size_t(i)];
+        largestMove2 = std::max(largestMove2, dx * dx + dz * dz);
+    }
+    return largestMove2;
 }
 
 // The paper's order: F^n -> v^{n+1} -> D with v^{n+1} -> rho^{n+1} -> r^{n+1}.
@@ -485,24 +490,10 @@ double Simulation::maxSpeed() const {
 }
 
 double Simulation::stableTimeStep() const {
-    struct Largest {
-        double rho, v2;
-    };
-    const int* __restrict type = pa_.type.data();
-    const double* __restrict rho = pa_.rho.data();
-    const double* __restrict vx = pa_.vx.data(), * __restrict vz = pa_.vz.data();
-    const Largest most = reduceOverParticles( // (both in one pass over the particles)
-        &stencil_, int(pa_.size()), Largest{settings_.eos.rho0, 0.0},
-        [=](int i) {
-            return type[i] == 0 ? Largest{rho[i], vx[i] * vx[i] + vz[i] * vz[i]}
-                                : Largest{0.0, 0.0};
-        },
-        [](Largest a, Largest b) {
-            return Largest{largest(a.rho, b.rho), largest(a.v2, b.v2)};
-        });
+    const StateSummary& most = summary(); // (the fluid's largest density and speed)
     const double h = settings_.scheme.h;
-    const double cMax = settings_.eos.soundSpeed(most.rho);
-    const double dtAcoustic = settings_.courant * h / (cMax + std::sqrt(most.v2));
+    const double cMax = settings_.eos.soundSpeed(most.maxRho);
+    const double dtAcoustic = settings_.courant * h / (cMax + std::sqrt(most.maxV2));
     const double dtForce = maxAcc_ > 0 ? settings_.forceFactor * std::sqrt(h / maxAcc_) : 1e300;
     return std::min(dtAcoustic, dtForce);
 }

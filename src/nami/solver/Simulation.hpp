@@ -158,6 +158,31 @@ public:
     StateCheck checkState() const;
 
 private:
+    // What the loops between two steps ask of the state, found in one loop over the
+    // particles where five loops of their own did (each a team run): the stencil's check for
+    // a rebuild (refreshNeighbours), the time step's largest density and speed
+    // (stableTimeStep), checkState's first counts and the ledger's count of fluid. Made at
+    // the end of step(), or when first asked after a change of the particles (compact(),
+    // buildNeighbours(), setPaddle()); a step's refresh takes it and drops it, so that
+    // nothing asked within a step reads a state the step has since changed.
+    struct StateSummary {
+        double maxMove2 = 0;          // the fluid's largest squared move since the stencil's build
+        double maxRho = 0, maxV2 = 0; // of the fluid (maxRho rho0 at least: stableTimeStep's)
+        long suspects = 0;            // fluid particles checkState's comparisons call unsound
+        long overTheWalls = 0;        // fluid beyond the walls' outer line above their top
+        long fluid = 0;               // fluid particles (the ledger's 'in the domain')
+    };
+    const StateSummary& summary() const;
+    void dropSummary() { summaryValid_ = false; }
+    mutable StateSummary summary_;
+    mutable bool summaryValid_ = false;
+    // The per-particle parts of the summary over [begin, end) (bounds: checkState's density
+    // band and domain, the walls' outer line and top).
+    static StateSummary summarise(int begin, int end, const int* type, const double* x,
+                                  const double* z, const double* xBuild, const double* zBuild,
+                                  const double* vx, const double* vz, const double* rho,
+                                  const double bounds[8]);
+    double paddleMove2() const; // the largest squared move of the paddle's particles
     bool wentOverTheWalls(std::size_t i) const; // (checkState's message, findStraySplash)
     // The fluid particles (ids) checkState has seen beyond the walls' outer line above their
     // top: splash gone over the walls (wentOverTheWalls).

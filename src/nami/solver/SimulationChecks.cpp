@@ -4,12 +4,127 @@
 // the time step collapses.
 #include "nami/solver/Simulation.hpp"
 
+#include "nami/core/Lanes.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <sstream>
+#include <type_traits>
 
 namespace nami {
+
+namespace {
+// The types of a block of laneCount particles.
+typedef int TypeLanes __attribute__((vector_size(laneCount * sizeof(int))));
+// Whether the particles from 'type' on are fluid: a bool for one (T double), lane masks for
+// a block (T Lanes).
+template <class T> inline auto fluidAt(const int* type) {
+    if constexpr (lanesIn<T> == 1) {
+        return *type == 0;
+    } else {
+        TypeLanes t;
+        std::memcpy(&t, type, sizeof t);
+        return __builtin_convertvector(t == 0, LaneMask);
+    }
+}
+// The summary's sums over one particle (T double) or a block of them (T Lanes), lane by lane.
+template <class T> struct SummaryLanes {
+    T maxMove2{}, maxRho{}, maxV2{}, suspects{}, overTheWalls{}, fluid{};
+};
+} // namespace
+
+// The summary's loop, in blocks of lanes (one vector instruction for laneCount particles;
+// the scalar loop was 3 ns a particle, most of its time in branches), the last particles
+// one by one. Its tests are checkState's first look, by comparisons alone (no division; this
+// runs every step): a density band a little narrower than health()'s in checkState, so that
+// every particle that calls unsound is counted here too; v - v == 0 is std::isfinite(v). The
+// largest values taken as maxLanes(value, largest so far): a NaN never replaces a number, as
+// in std::max(largest, value). The paddle's particles are walls: only the fluid's moves are
+// taken (the fixed walls' are 0).
+Simulation::StateSummary
+Simulation::summarise(int begin, int end, const int* __restrict type, const double* __restrict x,
+                      const double* __restrict z, const double* __restrict xBuild,
+                      const double* __restrict zBuild, const double* __restrict vx,
+                      const double* __restrict vz, const double* __restrict rho,
+                      const double bounds[8]) {
+    const double lo = bounds[0], hi = bounds[1], x0 = bounds[2], x1 = bounds[3], z0 = bounds[4];
+    const double wallsX0 = bounds[5], wallsX1 = bounds[6], top = bounds[7];
+    auto add = [&](int i, auto& sums) __attribute__((always_inline)) {
+        using T = std::decay_t<decltype(sums.maxRho)>;
+        const auto fluid = fluidAt<T>(type + i);
+        const T xi = loadLanes<T>(x + i), zi = loadLanes<T>(z + i), r = loadLanes<T>(rho + i);
+        const T u = loadLanes<T>(vx + i), w = loadLanes<T>(vz + i);
+        const T dx = xi - loadLanes<T>(xBuild + i), dz = zi - loadLanes<T>(zBuild + i);
+        const T zero{}, one = splat<T>(1);
+        sums.maxMove2 = maxLanes(select(fluid, dx * dx + dz * dz, zero), sums.maxMove2);
+        sums.maxRho = maxLanes(select(fluid, r, zero), sums.maxRho);
+        sums.maxV2 = maxLanes(select(fluid, u * u + w * w, zero), sums.maxV2);
+        const auto plausible = (zi - zi == zero) & (u - u == zero) & (w - w == zero) &
+                               (xi >= splat<T>(x0)) & (xi <= splat<T>(x1)) & (zi >= splat<T>(z0)) &
+                               (r > splat<T>(lo)) & (r < splat<T>(hi));
+        sums.suspects += select(fluid & (plausible == 0), one, zero);
+        sums.overTheWalls += select(fluid & ((xi < splat<T>(wallsX0)) | (xi > splat<T>(wallsX1))) &
+                                        (zi > splat<T>(top)),
+                                    one, zero);
+        sums.fluid += select(fluid, one, zero);
+    };
+    SummaryLanes<Lanes> block;
+    SummaryLanes<double> one;
+    int i = begin;
+    for (; i + laneCount <= end; i += laneCount)
+        add(i, block);
+    for (; i < end; ++i)
+        add(i, one);
+    for (int l = 0; l < laneCount; ++l) {
+        one.maxMove2 = maxLanes(block.maxMove2[l], one.maxMove2);
+        one.maxRho = maxLanes(block.maxRho[l], one.maxRho);
+        one.maxV2 = maxLanes(block.maxV2[l], one.maxV2);
+        one.suspects += block.suspects[l], one.overTheWalls += block.overTheWalls[l];
+        one.fluid += block.fluid[l];
+    }
+    StateSummary s;
+    s.maxMove2 = one.maxMove2, s.maxRho = one.maxRho, s.maxV2 = one.maxV2;
+    s.suspects = long(one.suspects), s.overTheWalls = long(one.overTheWalls);
+    s.fluid = long(one.fluid);
+    return s;
+}
+
+const Simulation::StateSummary& Simulation::summary() const {
+    if (summaryValid_) return summary_;
+    const double rho0 = settings_.eos.rho0;
+    const double bounds[8] = {0.7 * rho0 * (1 + 1e-9),
+                              1.3 * rho0 * (1 - 1e-9),
+                              domainX0_,
+                              domainX1_,
+                              domainZ0_,
+                              wallsX0_,
+                              wallsX1_,
+                              wallTop_};
+    const bool built = listValid_ && xBuild_.size() == pa_.size();
+    const int* type = pa_.type.data();
+    const double *x = pa_.x.data(), *z = pa_.z.data(), *vx = pa_.vx.data(), *vz = pa_.vz.data();
+    const double* rho = pa_.rho.data();
+    const double* xb = built ? xBuild_.data() : x; // (no build: no moves to take)
+    const double* zb = built ? zBuild_.data() : z;
+    const int n = int(pa_.size());
+    StateSummary all = reduceOverThreads<StateSummary>(
+        [&](int t, int threads) {
+            const auto [begin, end] = particleRange(&stencil_, n, t, threads);
+            return summarise(begin, end, type, x, z, xb, zb, vx, vz, rho, bounds);
+        },
+        [](StateSummary a, StateSummary b) {
+            a.maxMove2 = std::max(a.maxMove2, b.maxMove2);
+            a.maxRho = std::max(a.maxRho, b.maxRho), a.maxV2 = std::max(a.maxV2, b.maxV2);
+            a.suspects += b.suspects, a.overTheWalls += b.overTheWalls, a.fluid += b.fluid;
+            return a;
+        });
+    all.maxRho = std::max(rho0, all.maxRho); // (the time step's: rho0 at the least)
+    summary_ = all;
+    summaryValid_ = true;
+    return summary_;
+}
 
 Simulation::StateCheck Simulation::checkState() const {
     const double rho0 = settings_.eos.rho0;
@@ -25,39 +140,17 @@ Simulation::StateCheck Simulation::checkState() const {
                       pa_.x[i] >= domainX0_ && pa_.x[i] <= domainX1_ && pa_.z[i] >= domainZ0_,
                       pa_.rho[i] / rho0};
     };
-    // First whether any fluid particle may be unsound, by comparisons alone (no division;
-    // this runs every step): a density band a little narrower than health()'s, so that
-    // every particle it calls unsound is caught here too.
-    const double lo = 0.7 * rho0 * (1 + 1e-9), hi = 1.3 * rho0 * (1 - 1e-9);
-    const double x0 = domainX0_, x1 = domainX1_, z0 = domainZ0_;
-    const int* __restrict type = pa_.type.data();
-    const double* __restrict px = pa_.x.data(), * __restrict pz = pa_.z.data();
-    const double* __restrict pvx = pa_.vx.data(), * __restrict pvz = pa_.vz.data();
-    const double* __restrict prho = pa_.rho.data();
-    const long suspects = reduceOverParticles(
-        &stencil_, int(pa_.size()), 0L,
-        [=](int i) {
-            const double x = px[i], z = pz[i], rho = prho[i];
-            const bool plausible = std::isfinite(z) && std::isfinite(pvx[i]) &&
-                                   std::isfinite(pvz[i]) && x >= x0 && x <= x1 && z >= z0 &&
-                                   rho > lo && rho < hi; // (false for any NaN)
-            return long(type[i] == 0 && !plausible);
-        },
-        std::plus<long>());
-    // Splash beyond the walls' outer line above their top (rare): each such particle is
-    // remembered as gone over the walls (wentOverTheWalls). (A loop of its own: folded into
-    // the one above, the test made that loop three times the instructions.)
-    const double wallsX0 = wallsX0_, wallsX1 = wallsX1_, top = wallTop_;
-    auto flyingOver = [=](int i) { // (no branch: the loop stays short)
-        const double x = px[i];
-        return (type[i] == 0) & ((x < wallsX0) | (x > wallsX1)) & (pz[i] > top);
-    };
-    const long overTheWalls = reduceOverParticles(
-        &stencil_, int(pa_.size()), 0L, [=](int i) { return long(flyingOver(i)); },
-        std::plus<long>());
-    if (overTheWalls > 0)
-        for (int i = 0; i < int(pa_.size()); ++i)
-            if (flyingOver(i)) seenOverTheWalls_.insert(pa_.id[std::size_t(i)]);
+    // First whether any fluid particle may be unsound, by comparisons alone (the
+    // summary's: no division), and which are beyond the walls' outer line above their top
+    // (rare): each such particle is remembered as gone over the walls (wentOverTheWalls).
+    const StateSummary& found = summary();
+    const long suspects = found.suspects;
+    if (found.overTheWalls > 0)
+        for (std::size_t i = 0; i < pa_.size(); ++i) {
+            const double x = pa_.x[i];
+            if (pa_.isFluid(i) && (x < wallsX0_ || x > wallsX1_) && pa_.z[i] > wallTop_)
+                seenOverTheWalls_.insert(pa_.id[i]);
+        }
     if (suspects == 0) return {};
     // The first unsound fluid particle in memory (the same one whatever the thread count).
     const long n = long(pa_.size());
