@@ -59,22 +59,31 @@ public:
     int lineCount() const { return columnMajor_ ? nx_ : nz_; }
     int lineStart(int k) const { return cellStart_[std::size_t(k * (columnMajor_ ? nz_ : nx_))]; }
     // The cells [first, end) thread t of 'threads' takes in a loop over the cells
-    // (forEachCellInShares): those holding its equal share of the particles, split at the
-    // cells where the particles' equal chunks begin. Equal chunks of cells gave one thread
-    // the water and the other the air: the rebuild's loops over cells (the sort within each
-    // cell, the stencil's runs, the open-ended runs) took 2.3 times as long on one thread
-    // as on the other (dam break dx 0.02, 2 threads).
+    // (forEachCellInShares): an equal share of the cells and their particles counted
+    // together (a loop over the cells does something for each, and more for each particle),
+    // split where c + cellStart()[c] reaches the thread's share of their sum. Equal chunks
+    // of cells gave one thread the water and the other the air: the rebuild's loops over cells
+    // (the sort within each cell, the stencil's runs, the open-ended runs) took 2.3 times as
+    // long on one thread as on the other (dam break dx 0.02, 2 threads); equal shares of the
+    // particles alone left the other thread the sparse cells, 1.5 to 2.6 times as long.
     struct CellShare {
         int first, end;
     };
     CellShare cellShare(int t, int threads) const {
         const int cells = int(cellStart_.size()) - 1;
-        auto start = [&](int thread) { // the cell that holds the first particle of the share
+        auto start = [&](int thread) {
             if (thread == 0) return 0;
             if (thread == threads) return cells;
-            const long particle = long(cellStart_.back()) * thread / threads;
-            const auto after = std::upper_bound(cellStart_.begin(), cellStart_.end(), particle);
-            return std::min(cells, int(after - cellStart_.begin()) - 1);
+            const long target = (long(cells) + cellStart_.back()) * thread / threads;
+            int lo = 0, hi = cells; // the first cell c with c + cellStart_[c] >= target
+            while (lo < hi) {
+                const int mid = (lo + hi) / 2;
+                if (mid + long(cellStart_[std::size_t(mid)]) < target)
+                    lo = mid + 1;
+                else
+                    hi = mid;
+            }
+            return lo;
         };
         return {start(t), start(t + 1)};
     }
