@@ -65,7 +65,7 @@ public:
     // of cells gave one thread the water and the other the air: the rebuild's loops over cells
     // (the sort within each cell, the stencil's runs, the open-ended runs) took 2.3 times as
     // long on one thread as on the other (dam break dx 0.02, 2 threads); equal shares of the
-    // particles alone left the other thread the sparse cells, 1.5 to 2.6 times as long.
+    // particles alone left the other thread the sparse cells, 1.4 to 2.6 times as long.
     struct CellShare {
         int first, end;
     };
