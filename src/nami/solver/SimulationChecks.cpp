@@ -36,13 +36,13 @@ template <class T> struct SummaryLanes {
 } // namespace
 
 // The summary's loop, in blocks of lanes (one vector instruction for laneCount particles;
-// the scalar loop was 3 ns a particle, most of its time in branches), the last particles
-// one by one. Its tests are checkState's first look, by comparisons alone (no division; this
-// runs every step): a density band a little narrower than health()'s in checkState, so that
-// every particle that calls unsound is counted here too; v - v == 0 is std::isfinite(v). The
-// largest values taken as maxLanes(value, largest so far): a NaN never replaces a number, as
-// in std::max(largest, value). The paddle's particles are walls: only the fluid's moves are
-// taken (the fixed walls' are 0).
+// written per particle, the compiler left the loop scalar, its tests branches: 3.3 ns a
+// particle against 1.0), the last particles one by one. Its tests are checkState's first look, by
+// comparisons alone (no division; this runs every step): a density band a little narrower than
+// health()'s in checkState, so that every particle that calls unsound is counted here too; v - v ==
+// 0 is std::isfinite(v). The largest values taken as maxLanes(value, largest so far): a NaN never
+// replaces a number, as in std::max(largest, value). The paddle's particles are walls: only the
+// fluid's moves are taken (the fixed walls' are 0).
 Simulation::StateSummary
 Simulation::summarise(int begin, int end, const int* __restrict type, const double* __restrict x,
                       const double* __restrict z, const double* __restrict xBuild,
@@ -71,23 +71,23 @@ Simulation::summarise(int begin, int end, const int* __restrict type, const doub
         sums.fluid += select(fluid, one, zero);
     };
     SummaryLanes<Lanes> block;
-    SummaryLanes<double> one;
+    SummaryLanes<double> tail; // (the last particles, then everything)
     int i = begin;
     for (; i + laneCount <= end; i += laneCount)
         add(i, block);
     for (; i < end; ++i)
-        add(i, one);
+        add(i, tail);
     for (int l = 0; l < laneCount; ++l) {
-        one.maxMove2 = maxLanes(block.maxMove2[l], one.maxMove2);
-        one.maxRho = maxLanes(block.maxRho[l], one.maxRho);
-        one.maxV2 = maxLanes(block.maxV2[l], one.maxV2);
-        one.suspects += block.suspects[l], one.overTheWalls += block.overTheWalls[l];
-        one.fluid += block.fluid[l];
+        tail.maxMove2 = maxLanes(block.maxMove2[l], tail.maxMove2);
+        tail.maxRho = maxLanes(block.maxRho[l], tail.maxRho);
+        tail.maxV2 = maxLanes(block.maxV2[l], tail.maxV2);
+        tail.suspects += block.suspects[l], tail.overTheWalls += block.overTheWalls[l];
+        tail.fluid += block.fluid[l];
     }
     StateSummary s;
-    s.maxMove2 = one.maxMove2, s.maxRho = one.maxRho, s.maxV2 = one.maxV2;
-    s.suspects = long(one.suspects), s.overTheWalls = long(one.overTheWalls);
-    s.fluid = long(one.fluid);
+    s.maxMove2 = tail.maxMove2, s.maxRho = tail.maxRho, s.maxV2 = tail.maxV2;
+    s.suspects = long(tail.suspects), s.overTheWalls = long(tail.overTheWalls);
+    s.fluid = long(tail.fluid);
     return s;
 }
 
