@@ -75,7 +75,7 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
         throw std::logic_error("CellStencil::build: the particles are not in cell order");
     // Runs::openEnded: the particles after each run's end far enough from the cell. Asked
     // once per cell they lie in (the rest of that cell's particles give the same answer):
-    // the cells' coordinates, divisions, were most of the rebuild's time.
+    // the cells' coordinates, divisions, were most of this loop's time.
     forEachCellInShares(cells, [&](int c) {
         Runs& r = cellRuns_[std::size_t(c)];
         int ix, iz;
