@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <random>
 #include <type_traits>
 
@@ -312,6 +313,73 @@ TEST(CellStencil, BandsBesideEachOtherNeverRunAtOnce) {
             EXPECT_LT(ended[even], began[odd]) << "odd band " << odd << " began before even band "
                                                << even << " ended on " << threads << " threads";
         }
+    }
+    omp_set_num_threads(before);
+}
+
+// forEachInBands' loops of the pass's own, in its run of the team: before(t, begin, end) and
+// after(t, begin, end) once on each thread over its particles (its particleRange as the pass
+// began: together once over every particle), every before ahead of every band's visits (a
+// pass's first loop fills what its pairs read) and every after behind them all (its last loop
+// reads complete sums). Checked from a shared clock on 1 to 4 threads.
+static void keepMax(std::atomic<long>& a, long v) {
+    for (long seen = a.load(); seen < v && !a.compare_exchange_weak(seen, v);) {
+    }
+}
+static void keepMin(std::atomic<long>& a, long v) {
+    for (long seen = a.load(); seen > v && !a.compare_exchange_weak(seen, v);) {
+    }
+}
+TEST(CellStencil, PassLoopsRunAroundTheBandsOverEachThreadsParticles) {
+    const double radius = 0.04;
+    const Particles pa = scattered(6000, 4.0, 0.5, radius, 79u);
+    CellStencil stencil;
+    stencil.build(pa.x, pa.z, pa.type, radius);
+    const int n = int(pa.size());
+    const int before = omp_get_max_threads();
+    for (int threads = 1; threads <= 4; ++threads) {
+        omp_set_num_threads(threads);
+        std::vector<ParticleRange> expected;
+        for (int t = 0; t < threads; ++t)
+            expected.push_back(particleRange(&stencil, n, t, threads));
+        std::atomic<long> clock{0}, lastBefore{-1}, firstVisit{1L << 60}, lastVisit{-1},
+            firstAfter{1L << 60};
+        std::vector<std::atomic<int>> befores(static_cast<std::size_t>(n)),
+            afters(static_cast<std::size_t>(n));
+        for (std::size_t i = 0; i < std::size_t(n); ++i)
+            befores[i] = 0, afters[i] = 0;
+        std::vector<int> wrongThread;
+        std::mutex wrongLock;
+        auto ownLoop = [&](std::vector<std::atomic<int>>& calls, int t, int begin, int end) {
+            if (begin != expected[std::size_t(t)].begin || end != expected[std::size_t(t)].end) {
+                const std::lock_guard<std::mutex> lock(wrongLock);
+                wrongThread.push_back(t);
+            }
+            for (int i = begin; i < end; ++i)
+                ++calls[std::size_t(i)];
+        };
+        forEachInBands(
+            stencil,
+            [&](int) {
+                const long c = clock++;
+                keepMin(firstVisit, c), keepMax(lastVisit, c);
+            },
+            [&](int t, int begin, int end) {
+                ownLoop(befores, t, begin, end);
+                keepMax(lastBefore, clock++);
+            },
+            [&](int t, int begin, int end) {
+                keepMin(firstAfter, clock++);
+                ownLoop(afters, t, begin, end);
+            });
+        for (std::size_t i = 0; i < std::size_t(n); ++i) {
+            ASSERT_EQ(befores[i], 1) << "particle " << i << ", " << threads << " threads";
+            ASSERT_EQ(afters[i], 1) << "particle " << i << ", " << threads << " threads";
+        }
+        EXPECT_TRUE(wrongThread.empty())
+            << "a thread's loop not over its particleRange, " << threads << " threads";
+        EXPECT_LT(lastBefore, firstVisit) << threads << " threads";
+        EXPECT_LT(lastVisit, firstAfter) << threads << " threads";
     }
     omp_set_num_threads(before);
 }

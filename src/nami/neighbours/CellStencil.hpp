@@ -147,7 +147,18 @@ private:
 // previous thread's last). A thread only ever waits for a band another thread takes first.
 // (Bands handed out one at a time, in two phases, even then odd: on two threads ~15 % of the
 // time in OpenMP's waits, and the particles moved from core to core at every pass.)
-template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& visit) {
+// The particles [begin, end) a thread takes in a per-particle loop (particleRange below).
+struct ParticleRange {
+    int begin, end;
+};
+// The same with a pass's own loops in its run of the team (a run's start and end cost a
+// crossing of the cores each way, ~0.6 us on this project's VM, four a step per pass as three
+// runs): before(t, begin, end) over each thread's particles (the particles of its stretch)
+// ahead of the bands, each particle's own values only (the pass's first loop, its factors);
+// and after(t, begin, end) over the same particles once every band is done (its last loop,
+// the sums complete).
+template <class Visit, class Before, class After>
+void forEachInBands(const CellStencil& cells, Visit&& visit, Before&& before, After&& after) {
     const std::vector<int>& bands = cells.bands();
     const int count = int(bands.size()) - 1;
     const std::unique_ptr<std::atomic<bool>[]> done(new std::atomic<bool>[std::size_t(count)]);
@@ -175,10 +186,14 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
     const std::vector<double>& workBefore = cells.bandWorkBefore();
     ThreadTeam& team = ThreadTeam::shared();
     team.run([&](int t, int threads) {
+        // (the stretch taken before the balance's update at the end, which moves the
+        // stretches of the passes after this one)
+        const auto [first, end] = cells.stretch(t, threads);
+        const ParticleRange own{bands[std::size_t(first)], bands[std::size_t(end)]};
+        before(t, own.begin, own.end);
         if (t == 0) balance.prepare(threads);
         team.barrier();
         const auto started = std::chrono::steady_clock::now();
-        const auto [first, end] = cells.stretch(t, threads);
         const int lastEven = end > first && (end - 1) % 2 == 0 ? end - 1 : -1;
         const int lastOdd = first % 2 ? first : -1; // (none in an empty stretch: first == end)
         if (lastEven >= 0) run(lastEven);
@@ -192,9 +207,33 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
         balance.record(t, workBefore[std::size_t(end)] - workBefore[std::size_t(first)],
                        took.count());
         team.barrier();
-        if (t == 0) balance.update(threads);
+        after(t, own.begin, own.end);
+        if (t == 0) balance.update(threads); // (no other thread asks for a stretch in this run)
     });
 }
+template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& visit) {
+    auto none = [](int, int, int) {};
+    forEachInBands(cells, visit, none, none);
+}
+// A caller's loop over a thread's particles, f(t, begin, end), for a pass to run in its run
+// of the team (before or after its own loops); none by default. Called once per thread and
+// pass, through a pointer: the passes are not compiled again for each caller's loop.
+class OwnLoop {
+public:
+    OwnLoop() = default;
+    template <class F>
+    OwnLoop(const F& f) // NOLINT(google-explicit-constructor): a lambda passes as one
+        : object_(&f), call_([](const void* o, int t, int begin, int end) {
+              (*static_cast<const F*>(o))(t, begin, end);
+          }) {}
+    void operator()(int t, int begin, int end) const {
+        if (call_) call_(object_, t, begin, end);
+    }
+
+private:
+    const void* object_ = nullptr;
+    void (*call_)(const void*, int, int, int) = nullptr;
+};
 
 // The particles [begin, end) of [0, n) thread t of 'threads' takes in a per-particle loop:
 // those of its stretch of bands (the particles it visits in forEachInBands) when 'cells' was
@@ -203,9 +242,6 @@ template <class Visit> void forEachInBands(const CellStencil& cells, Visit&& vis
 // threads: 3.37-3.39 -> 3.28-3.29 s against equal chunks; with these loops on one thread
 // instead, their start-up cost saved, 3.4 -> 3.95 s: the particles then moved between the
 // cores at every step).
-struct ParticleRange {
-    int begin, end;
-};
 inline ParticleRange particleRange(const CellStencil* cells, int n, int t, int threads) {
     if (cells && cells->size() == std::size_t(n) && cells->bands().size() > 1) {
         const auto [first, end] = cells->stretch(t, threads);

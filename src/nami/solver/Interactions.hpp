@@ -277,8 +277,73 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                 gb[k][a] = 0;
         state.fill(a);
     };
-    fillFactorsThen<!single>(cells, n, f.pending != nullptr, f.filler(pa), prologue);
+    const auto filler = f.filler(pa);
+    const bool fillFactors = f.pending != nullptr;
     f.pending = nullptr;
+    auto firstLoop = [&](int, int begin, int end) {
+        fillFactorsThen<!single>(begin, end, fillFactors, filler, prologue);
+    };
+
+    // The last loop over the particles: the accelerations from the sums, and the largest.
+    S* gx = Gradient ? gradRhoX->data() : nullptr;
+    S* gz = Gradient ? gradRhoZ->data() : nullptr;
+    struct alignas(64) Found { // per thread (a cache line each)
+        double maxA2 = 0;
+        long touched = 0;
+    };
+    std::vector<Found> found(std::size_t(ThreadTeam::maxThreads()));
+    auto lastLoop = [&](int t, int begin, int end) {
+        double maxA2 = 0;
+        long touched = 0;
+        for (int a = begin; a < end; ++a) {
+            if (type[a] != 0) {
+                accX[a] = accZ[a] = 0;
+                if constexpr (Gradient)
+                    gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
+                continue;
+            }
+            if constexpr (Gradient) {
+                DensityGradientSums grad;
+                grad.bxx = scale * gb[0][a], grad.bxz = scale * gb[1][a],
+                grad.bzz = scale * gb[2][a];
+                grad.sx = scale * gb[3][a], grad.sz = scale * gb[4][a];
+                double gxa, gza;
+                grad.solve(gxa, gza);
+                gx[a] = S(gxa), gz[a] = S(gza);
+            }
+            double cx = 0, cz = 0;
+            if (nearest[a] < r02) { // rare: only where a wall would leak
+                const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a];
+                const CellStencil::Runs& runs = cells.runs(std::size_t(a));
+                double wallVx = 0,
+                       wallVz = 0; // summed velocities of the wall particles in contact
+                int inContact = 0;
+                for (int r = 0; r < runs.count; ++r)
+                    for (int b = runs.first[r]; b < runs.last[r]; ++b) {
+                        const double dx = xa - x[b], dz = za - z[b];
+                        const double r2 = dx * dx + dz * dz;
+                        if (!(r2 < r02 && type[b] != 0)) continue;
+                        const double vDotR = (vxa - vx[b]) * dx + (vza - vz[b]) * dz;
+                        const double s = wallContactFactor(r2, r0, strength) -
+                                         wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
+                        cx += s * dx;
+                        cz += s * dz;
+                        wallVx += uRelease[b], wallVz += wRelease[b], ++inContact;
+                    }
+                if (cx != 0 || cz != 0) { // rare: a few particles a step
+                    ++touched;
+                    projectOnWallNormal(a, x, z, type, cells, kernel,
+                                        uRelease[a] - wallVx / inContact,
+                                        wRelease[a] - wallVz / inContact, cx, cz);
+                }
+            }
+            const double sumScale = ec ? scale / rho[a] : scale;
+            accX[a] = -sumScale * double(sx[a]) + cx + prm.g.x; // (in double: sx is accX)
+            accZ[a] = -sumScale * double(sz[a]) + cz + prm.g.z;
+            maxA2 = std::max(maxA2, accX[a] * accX[a] + accZ[a] * accZ[a]);
+        }
+        found[std::size_t(t)] = Found{maxA2, touched};
+    };
 
     forEachInBands(
         cells, [ =, &cells, &kernel ](int a) __attribute__((always_inline)) {
@@ -377,74 +442,13 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
                 for (int k = 0; k < 5; ++k)
                     *sums[k] = S(*sums[k] + sumLanes(lanes[k]));
             }
-        });
-
-    S* gx = Gradient ? gradRhoX->data() : nullptr;
-    S* gz = Gradient ? gradRhoZ->data() : nullptr;
-    struct Found { // per thread
-        double maxA2 = 0;
-        long touched = 0;
-    };
-    const Found found = reduceOverThreads<Found>(
-        [&](int t, int threads) {
-            Found f;
-            double& maxA2 = f.maxA2;
-            long& touched = f.touched;
-            const auto [begin, end] = particleRange(&cells, n, t, threads);
-            for (int a = begin; a < end; ++a) {
-                if (type[a] != 0) {
-                    accX[a] = accZ[a] = 0;
-                    if constexpr (Gradient)
-                        gx[a] = gz[a] = 0; // read (with weight 0) by the density pass
-                    continue;
-                }
-                if constexpr (Gradient) {
-                    DensityGradientSums grad;
-                    grad.bxx = scale * gb[0][a], grad.bxz = scale * gb[1][a],
-                    grad.bzz = scale * gb[2][a];
-                    grad.sx = scale * gb[3][a], grad.sz = scale * gb[4][a];
-                    double gxa, gza;
-                    grad.solve(gxa, gza);
-                    gx[a] = S(gxa), gz[a] = S(gza);
-                }
-                double cx = 0, cz = 0;
-                if (nearest[a] < r02) { // rare: only where a wall would leak
-                    const double xa = x[a], za = z[a], vxa = vx[a], vza = vz[a];
-                    const CellStencil::Runs& runs = cells.runs(std::size_t(a));
-                    double wallVx = 0,
-                           wallVz = 0; // summed velocities of the wall particles in contact
-                    int inContact = 0;
-                    for (int r = 0; r < runs.count; ++r)
-                        for (int b = runs.first[r]; b < runs.last[r]; ++b) {
-                            const double dx = xa - x[b], dz = za - z[b];
-                            const double r2 = dx * dx + dz * dz;
-                            if (!(r2 < r02 && type[b] != 0)) continue;
-                            const double vDotR = (vxa - vx[b]) * dx + (vza - vz[b]) * dz;
-                            const double s = wallContactFactor(r2, r0, strength) -
-                                             wallContactDamping(r2, r0, dampingRate) * vDotR / r2;
-                            cx += s * dx;
-                            cz += s * dz;
-                            wallVx += uRelease[b], wallVz += wRelease[b], ++inContact;
-                        }
-                    if (cx != 0 || cz != 0) { // rare: a few particles a step
-                        ++touched;
-                        projectOnWallNormal(a, x, z, type, cells, kernel,
-                                            uRelease[a] - wallVx / inContact,
-                                            wRelease[a] - wallVz / inContact, cx, cz);
-                    }
-                }
-                const double sumScale = ec ? scale / rho[a] : scale;
-                accX[a] = -sumScale * double(sx[a]) + cx + prm.g.x; // (in double: sx is accX)
-                accZ[a] = -sumScale * double(sz[a]) + cz + prm.g.z;
-                maxA2 = std::max(maxA2, accX[a] * accX[a] + accZ[a] * accZ[a]);
-            }
-            return f;
         },
-        [](Found a, Found b) {
-            return Found{std::max(a.maxA2, b.maxA2), a.touched + b.touched};
-        });
-    const double maxA2 = found.maxA2;
-    const long touched = found.touched;
+        firstLoop, lastLoop);
+
+    double maxA2 = 0;
+    long touched = 0;
+    for (const Found& part : found)
+        maxA2 = std::max(maxA2, part.maxA2), touched += part.touched;
     contacts += touched;
     return std::sqrt(maxA2);
 }
@@ -457,11 +461,14 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
 // exact to first order at any depth and antisymmetric in a, b (mass is conserved).
 // Each diffusion term is a separate instantiation, so the pure scheme's loop carries none
 // of it. Each pair is visited once, as in computeAcceleration: b's share summed in D.
+// before(begin, end) and after(t, begin, end): the caller's own loops over each thread's
+// particles in the pass's run of the team (forEachInBands), before its first loop (what the
+// rates are taken with: the velocities) and after its last (what is done with them).
 enum class DiffusionTerm { None, MolteniColagrossi, DeltaSPH };
 template <class K, DiffusionTerm Diffusion, class S = double>
 void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& kernel,
                         const InteractionParams& prm, DensityRateFactorsOf<S>& f,
-                        std::vector<double>& D) {
+                        std::vector<double>& D, OwnLoop before = {}, OwnLoop after = {}) {
     using V = LanesOf<S>;
     const int n = int(pa.size());
     const double* __restrict x = pa.x.data(), * __restrict z = pa.z.data();
@@ -487,9 +494,34 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
         sum[a] = 0;
         state.fill(a);
     };
-    fillFactorsThen<std::is_same_v<S, double>>(cells, n, f.pending != nullptr, f.filler(pa),
-                                               prologue);
+    const auto filler = f.filler(pa);
+    const bool fillFactors = f.pending != nullptr;
     f.pending = nullptr;
+    auto firstLoop = [&](int t, int begin, int end) {
+        before(t, begin, end);
+        fillFactorsThen<std::is_same_v<S, double>>(begin, end, fillFactors, filler, prologue);
+    };
+    // The last loop: the rates from the sums.
+    // A particle with no fluid particle within its kernel is a drop in the air: the sum,
+    // over wall particles alone, says nothing of its volume (a drop hopping down a dry slope
+    // drove it below 0.7 rho0), so it keeps the density it left with. (Asked here, not
+    // counted in the pass: in the water the answer is the particle next to it in memory,
+    // where the count cost a load and a store per block of candidates.)
+    const double scale = kernel.gradShapeScale();
+    double* rate = D.data(); // (the same array as sum in double precision)
+    const double* __restrict fluidD = cells.fluidWeight();
+    const auto rateOf = [=, &cells](int a) {
+        rate[a] = type[a] == 0 &&
+                          hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluidD, radius2)
+                      ? scale * double(sum[a])
+                      : 0.0;
+    };
+    auto lastLoop = [&](int t, int begin, int end) {
+        auto local = rateOf; // (in the thread's frame, as forEachParticle's)
+        for (int a = begin; a < end; ++a)
+            local(a);
+        after(t, begin, end);
+    };
 
     forEachInBands(
         cells, [ =, &cells, &kernel ](int a) __attribute__((always_inline)) {
@@ -548,22 +580,8 @@ void computeDensityRate(const Particles& pa, const CellStencil& cells, const K& 
             }
             forEachLaterBlockOf<V, false>(runs, a, n, fluidFlags, pair);
             sum[a] = S(sum[a] + sumLanes(sumA));
-        });
-
-    // A particle with no fluid particle within its kernel is a drop in the air: the sum,
-    // over wall particles alone, says nothing of its volume (a drop hopping down a dry slope
-    // drove it below 0.7 rho0), so it keeps the density it left with. (Asked here, not
-    // counted in the pass: in the water the answer is the particle next to it in memory,
-    // where the count cost a load and a store per block of candidates.)
-    const double scale = kernel.gradShapeScale();
-    double* rate = D.data(); // (the same array as sum in double precision)
-    const double* __restrict fluidD = cells.fluidWeight();
-    forEachParticle(&cells, n, [=, &cells](int a) {
-        rate[a] = type[a] == 0 &&
-                          hasFluidNeighbour(a, cells.runs(std::size_t(a)), n, x, z, fluidD, radius2)
-                      ? scale * double(sum[a])
-                      : 0.0;
-    });
+        },
+        firstLoop, lastLoop);
 }
 
 } // namespace nami

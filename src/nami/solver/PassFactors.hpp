@@ -77,23 +77,19 @@ template <class S> struct ParticleFactorsOf {
 };
 using ParticleFactors = ParticleFactorsOf<double>;
 
-// A pass's first loop over the particles, each thread over its particleRange of 'cells':
-// the factors (a Filler's, where 'fillFactors') and then body(a) for each of its particles.
+// A pass's first loop over the particles [begin, end) (a thread's: forEachInBands' before):
+// the factors (a Filler's, where 'fillFactors') and then body(a) for each of them.
 // FillAhead: the factors filled over the whole range first, in the Filler's vectorised
 // loops (double precision), else per particle before body(a) (single precision, whose
 // body fills the state's copies from the same particle's values).
 template <bool FillAhead, class Fill, class Body>
-void fillFactorsThen(const CellStencil& cells, int n, bool fillFactors, const Fill& fill,
-                     const Body& body) {
-    ThreadTeam::shared().run([&](int t, int threads) {
-        const auto [begin, end] = particleRange(&cells, n, t, threads);
-        if (FillAhead && fillFactors) fill(begin, end);
-        Body local(body); // (copied into the thread's frame, as forEachParticle does)
-        for (int a = begin; a < end; ++a) {
-            if (!FillAhead && fillFactors) fill(a); // (a's own factors: no other's read)
-            local(a);
-        }
-    });
+void fillFactorsThen(int begin, int end, bool fillFactors, const Fill& fill, const Body& body) {
+    if (FillAhead && fillFactors) fill(begin, end);
+    Body local(body); // (copied into the thread's frame, as forEachParticle does)
+    for (int a = begin; a < end; ++a) {
+        if (!FillAhead && fillFactors) fill(a); // (a's own factors: no other's read)
+        local(a);
+    }
 }
 
 // Per-particle inputs of the density pass: the diffusion's weight m/rho (0 for walls: the

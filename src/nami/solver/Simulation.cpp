@@ -228,14 +228,14 @@ template <class S> void Simulation::momentumPass(PassFactors<S>& f, bool release
         kernel_);
 }
 
-void Simulation::densityRate() {
+void Simulation::densityRate(OwnLoop before, OwnLoop after) {
     if (settings_.scheme.singlePrecision)
-        densityPass(singleFactors_);
+        densityPass(singleFactors_, before, after);
     else
-        densityPass(doubleFactors_);
+        densityPass(doubleFactors_, before, after);
 }
 
-template <class S> void Simulation::densityPass(PassFactors<S>& f) {
+template <class S> void Simulation::densityPass(PassFactors<S>& f, OwnLoop before, OwnLoop after) {
     const bool diffusion = diffusion_ != DiffusionTerm::None;
     // The two passes' per-particle factors are never needed at once: this pass borrows
     // the momentum pass's storage (16 bytes per particle less in double precision; in
@@ -256,15 +256,16 @@ template <class S> void Simulation::densityPass(PassFactors<S>& f) {
             using K = std::decay_t<decltype(k)>;
             switch (diffusion_) {
             case DiffusionTerm::None:
-                computeDensityRate<K, DiffusionTerm::None>(pa_, stencil_, k, prm_, f.density, D_);
+                computeDensityRate<K, DiffusionTerm::None>(pa_, stencil_, k, prm_, f.density, D_,
+                                                           before, after);
                 break;
             case DiffusionTerm::DeltaSPH: // gradients from the momentum pass before it
                 computeDensityRate<K, DiffusionTerm::DeltaSPH>(pa_, stencil_, k, prm_, f.density,
-                                                               D_);
+                                                               D_, before, after);
                 break;
             case DiffusionTerm::MolteniColagrossi:
-                computeDensityRate<K, DiffusionTerm::MolteniColagrossi>(pa_, stencil_, k, prm_,
-                                                                        f.density, D_);
+                computeDensityRate<K, DiffusionTerm::MolteniColagrossi>(
+                    pa_, stencil_, k, prm_, f.density, D_, before, after);
                 break;
             }
         },
@@ -375,36 +376,58 @@ double Simulation::paddleMove2() const {
 
 // The paper's order: F^n -> v^{n+1} -> D with v^{n+1} -> rho^{n+1} -> r^{n+1}.
 // Positions do not move between the two passes, so one cell stencil serves both.
+// The velocities' update, and then the densities' and positions' (with the step's summary,
+// where nothing moves the particles after them in step()), in the density pass's run of the
+// team, each thread over its particles: two runs a step fewer (dam break dx 0.02, 2 threads:
+// see bench/README.md).
 void Simulation::symplecticEuler(double dt) {
     interact(true, false);
-    const int n = int(pa_.size());
+    if (paddle_) { // the paddle's v^{n+1}, at its positions r^n like everything else (the
+                   // update below moves the fluid's alone)
+        const double U = paddleVelocity(time_ + dt);
+        for (int i : paddleIndex_)
+            pa_.vx[std::size_t(i)] = U;
+    }
     // (through restrict pointers: the compiler may not otherwise assume the arrays apart,
     // and reloads them each iteration)
     const int* __restrict type = pa_.type.data();
     double* __restrict vx = pa_.vx.data(), * __restrict vz = pa_.vz.data();
     double* __restrict rho = pa_.rho.data(), * __restrict x = pa_.x.data(), * __restrict z = pa_.z.data();
     const double* __restrict ax = ax_.data(), * __restrict az = az_.data();
-    forEachParticle(&stencil_, n, [=](int i) {
+    const double* __restrict D = D_.data();
+    const bool summaryHere = !paddle_ && !damping_.active(); // (step() moves nothing after)
+    struct alignas(64) Part { // per thread (a cache line each at least)
+        StateSummary summary;
+    };
+    std::vector<Part> parts(std::size_t(ThreadTeam::maxThreads()));
+    const auto velocities = [=](int, int begin, int end) {
+        updateVelocities(begin, end, dt, type, ax, az, vx, vz);
+    };
+    const auto positions = [&](int t, int begin, int end) {
+        advanceDensityAndPosition(begin, end, dt, type, D, vx, vz, rho, x, z);
+        if (summaryHere) parts[std::size_t(t)].summary = summaryOver(begin, end);
+    };
+    densityRate(velocities, positions);
+    if (!summaryHere) return;
+    StateSummary all = parts[0].summary;           // (the threads' parts in thread order; those of
+    for (std::size_t t = 1; t < parts.size(); ++t) // threads the run had not, empty)
+        all = all.with(parts[t].summary);
+    keepSummary(all);
+}
+
+// (functions of their own: their restrict parameters tell the compiler the arrays apart,
+// and it vectorises the loops; through a closure's pointers it took the loop as it was, too
+// many arrays to check for overlap at run time)
+void Simulation::updateVelocities(int begin, int end, double dt, const int* __restrict type,
+                                  const double* __restrict ax, const double* __restrict az,
+                                  double* __restrict vx, double* __restrict vz) {
+    for (int i = begin; i < end; ++i) {
         const double fluid = type[i] == 0 ? dt : 0.0;
         vx[i] += fluid * ax[i];
         vz[i] += fluid * az[i];
-    });
-    if (paddle_) { // the paddle's v^{n+1}, at its positions r^n like everything else
-        const double U = paddleVelocity(time_ + dt);
-        for (int i : paddleIndex_)
-            vx[i] = U;
     }
-    densityRate();
-    const double* __restrict D = D_.data();
-    ThreadTeam::shared().run([&](int t, int threads) {
-        const auto [begin, end] = particleRange(&stencil_, n, t, threads);
-        advanceDensityAndPosition(begin, end, dt, type, D, vx, vz, rho, x, z);
-    });
 }
 
-// (a function of its own: its restrict parameters tell the compiler the seven arrays apart,
-// and it vectorises the loop; through a closure's pointers it took the loop as it was, too
-// many arrays to check for overlap at run time)
 void Simulation::advanceDensityAndPosition(int begin, int end, double dt,
                                            const int* __restrict type, const double* __restrict D,
                                            const double* __restrict vx, const double* __restrict vz,

@@ -171,8 +171,13 @@ private:
         long suspects = 0;            // fluid particles checkState's comparisons call unsound
         long overTheWalls = 0;        // fluid beyond the walls' outer line above their top
         long fluid = 0;               // fluid particles (the ledger's 'in the domain')
+        StateSummary with(const StateSummary& other) const; // both parts' summary
     };
     const StateSummary& summary() const;
+    // The summary's part over the particles [begin, end) (a thread's, in a team run), and the
+    // summary of all the parts kept (what summary() returns until it is dropped).
+    StateSummary summaryOver(int begin, int end) const;
+    void keepSummary(const StateSummary& all) const;
     void dropSummary() { summaryValid_ = false; }
     mutable StateSummary summary_;
     mutable bool summaryValid_ = false;
@@ -209,8 +214,10 @@ private:
     PassFactors<double> doubleFactors_;
     PassFactors<float> singleFactors_;
     template <class S> void momentumPass(PassFactors<S>& f, bool releaseAtStepStart);
-    template <class S> void densityPass(PassFactors<S>& f);
-    void densityRate();
+    // (before, after: loops of the integrator's own in the density pass's run of the team,
+    // computeDensityRate)
+    template <class S> void densityPass(PassFactors<S>& f, OwnLoop before, OwnLoop after);
+    void densityRate(OwnLoop before = {}, OwnLoop after = {});
     double paddleAcceleration_ = 0; // of the paddle's particles (the other walls are fixed)
     std::vector<double> x0_, z0_, vx0_, vz0_, rho0_; // start-of-step copies (two-stage schemes)
     double maxAcc_ = 0;
@@ -244,6 +251,9 @@ private:
 
     void interact(bool forces, bool density, bool releaseAtStepStart = false);
     void symplecticEuler(double dt);
+    // v += dt a for the fluid particles among [begin, end)
+    static void updateVelocities(int begin, int end, double dt, const int* type, const double* ax,
+                                 const double* az, double* vx, double* vz);
     // rho += dt D, r += dt v for the fluid particles among [begin, end)
     static void advanceDensityAndPosition(int begin, int end, double dt, const int* type,
                                           const double* D, const double* vx, const double* vz,

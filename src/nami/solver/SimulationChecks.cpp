@@ -91,8 +91,7 @@ Simulation::summarise(int begin, int end, const int* __restrict type, const doub
     return s;
 }
 
-const Simulation::StateSummary& Simulation::summary() const {
-    if (summaryValid_) return summary_;
+Simulation::StateSummary Simulation::summaryOver(int begin, int end) const {
     const double rho0 = settings_.eos.rho0;
     const double bounds[8] = {0.7 * rho0 * (1 + 1e-9),
                               1.3 * rho0 * (1 - 1e-9),
@@ -108,21 +107,33 @@ const Simulation::StateSummary& Simulation::summary() const {
     const double* rho = pa_.rho.data();
     const double* xb = built ? xBuild_.data() : x; // (no build: no moves to take)
     const double* zb = built ? zBuild_.data() : z;
+    return summarise(begin, end, type, x, z, xb, zb, vx, vz, rho, bounds);
+}
+
+Simulation::StateSummary Simulation::StateSummary::with(const StateSummary& b) const {
+    StateSummary a = *this;
+    a.maxMove2 = std::max(a.maxMove2, b.maxMove2);
+    a.maxRho = std::max(a.maxRho, b.maxRho), a.maxV2 = std::max(a.maxV2, b.maxV2);
+    a.suspects += b.suspects, a.overTheWalls += b.overTheWalls, a.fluid += b.fluid;
+    return a;
+}
+
+void Simulation::keepSummary(const StateSummary& all) const {
+    summary_ = all;
+    summary_.maxRho =
+        std::max(settings_.eos.rho0, all.maxRho); // (the time step's: rho0 at the least)
+    summaryValid_ = true;
+}
+
+const Simulation::StateSummary& Simulation::summary() const {
+    if (summaryValid_) return summary_;
     const int n = int(pa_.size());
-    StateSummary all = reduceOverThreads<StateSummary>(
+    keepSummary(reduceOverThreads<StateSummary>(
         [&](int t, int threads) {
             const auto [begin, end] = particleRange(&stencil_, n, t, threads);
-            return summarise(begin, end, type, x, z, xb, zb, vx, vz, rho, bounds);
+            return summaryOver(begin, end);
         },
-        [](StateSummary a, StateSummary b) {
-            a.maxMove2 = std::max(a.maxMove2, b.maxMove2);
-            a.maxRho = std::max(a.maxRho, b.maxRho), a.maxV2 = std::max(a.maxV2, b.maxV2);
-            a.suspects += b.suspects, a.overTheWalls += b.overTheWalls, a.fluid += b.fluid;
-            return a;
-        });
-    all.maxRho = std::max(rho0, all.maxRho); // (the time step's: rho0 at the least)
-    summary_ = all;
-    summaryValid_ = true;
+        [](const StateSummary& a, const StateSummary& b) { return a.with(b); }));
     return summary_;
 }
 
