@@ -60,6 +60,17 @@ int ThreadTeam::maxThreads() {
     return std::max(1, omp_get_max_threads());
 }
 
+double emptyRunSeconds(int runs) {
+    if (ThreadTeam::maxThreads() < 2 || runs < 1) return 0;
+    ThreadTeam& team = ThreadTeam::shared();
+    team.run([](int, int) {}); // (the workers started, if this is the first run)
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < runs; ++k)
+        team.run([](int, int) {});
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    return took.count() / runs;
+}
+
 ThreadTeam::~ThreadTeam() {
     resize(1);
 }

@@ -141,6 +141,13 @@ template <class Done> inline void spinUntil(Done&& done) {
     spinUntil(done, spinsBeforeSleep.load(std::memory_order_relaxed));
 }
 
+// The mean wall time of a run of the shared team with an empty body, over 'runs' runs: the
+// hand-over to the workers and back, which the distance between the cores sets, not the code
+// (on this project's 2-core VM 0.1-0.2 us in one placement of its two vCPUs, 0.5-0.9 us in
+// another, where the dam break at dx 0.02 on two threads takes 1.5 against 1.75 s). 0 on
+// one thread. The solver's log gives it (TimeLoop), the benchmarks read it there.
+double emptyRunSeconds(int runs = 2000);
+
 // The part [begin, end) of [0, n) thread t of 'threads' takes: equal consecutive chunks.
 struct IndexRange {
     long begin, end;

@@ -3,6 +3,7 @@
 #include "nami/core/InputError.hpp"
 #include "nami/core/Lanes.hpp"
 #include "nami/core/MemoryPolicy.hpp"
+#include "nami/core/ThreadTeam.hpp"
 #include "nami/core/TimeDirectories.hpp"
 #include "nami/core/Version.hpp"
 #include "nami/dictionary/DictionaryReader.hpp"
@@ -238,6 +239,7 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
 
     const std::size_t nFluid = sim.particles().count(ParticleType::Fluid);
     std::size_t nAll = sim.particles().size();
+    const double emptyRunAtStart = emptyRunSeconds(); // (a millisecond; the Team line's)
     if (!quiet) {
         std::printf("NamiSPH %s  waveSPH\n", version().c_str());
         // (the lanes: speed differs 2x and results to round-off between vector widths)
@@ -546,6 +548,10 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
         "\nEnd: %ld steps, %.2f s wall, %.3g particle-steps/s, %.3g ms/step, %zu particles\n",
         r.steps, r.wallSeconds, r.steps * double(nAll) / std::max(r.wallSeconds, 1e-9),
         1e3 * r.wallSeconds / std::max<long>(r.steps, 1), nAll);
+    if (omp_get_max_threads() > 1)
+        std::printf("Team: %d threads, an empty run of the team %.2f us at the start, %.2f us at "
+                    "the end (the hand-over between the cores, which their distance sets)\n",
+                    omp_get_max_threads(), 1e6 * emptyRunAtStart, 1e6 * emptyRunSeconds());
     std::fflush(stdout);
     return r;
 }
