@@ -66,7 +66,7 @@ check '! DUALSPHYSICS_DIR="$work/none" "$top/bench/dualsphysicsDamBreak" "$work/
     "a missing install must stop with a message naming what is missing"
 # The whole benchmark at its smallest, ours beside the stand-in.
 "$top/bench/damBreak" -dx 0.04 -threads 1 -hdx 2 -peers dualsphysics -work "$work/bench" > "$work/table" 2> "$work/benchErr"
-check 'grep -q "^| DualSPHysics | 0.04 | 1 | 7603 | 6000 | 12.5 |" "$work/table"' "no DualSPHysics row in bench/damBreak's table: $(grep DualSPHysics "$work/table"; tail -3 "$work/benchErr")"
+check 'grep -q "^| DualSPHysics | 0.04 | 1 | 7603 | 6000 | 12.50 |" "$work/table"' "no DualSPHysics row in bench/damBreak's table: $(grep DualSPHysics "$work/table"; tail -3 "$work/benchErr")"
 check 'grep -q "^| DualSPHysics dx 0.04, 1 threads |" "$work/table"' "no comparison row for the DualSPHysics run"
 unset DUALSPHYSICS_DIR
 "$top/bench/damBreak" -dx 0.04 -threads 1 -hdx 2 -peers dualsphysics -work "$work/bench2" > "$work/table2" 2> "$work/benchErr2"
