@@ -133,6 +133,11 @@ private:
     void buildBands(const CellList& cells);
 };
 
+// The particles [begin, end) a thread takes in a per-particle loop (particleRange below).
+struct ParticleRange {
+    int begin, end;
+};
+
 // Calls visit(i) for every particle i, band by band, each band's particles in memory order
 // by one thread. Band k writes to its own particles and the first two lines of band k + 1
 // (see bands()), so two bands next to each other never run at once, and an odd band runs
@@ -147,16 +152,13 @@ private:
 // previous thread's last). A thread only ever waits for a band another thread takes first.
 // (Bands handed out one at a time, in two phases, even then odd: on two threads ~15 % of the
 // time in OpenMP's waits, and the particles moved from core to core at every pass.)
-// The particles [begin, end) a thread takes in a per-particle loop (particleRange below).
-struct ParticleRange {
-    int begin, end;
-};
-// The same with a pass's own loops in its run of the team (a run's start and end cost a
-// crossing of the cores each way, ~0.6 us on this project's VM, four a step per pass as three
-// runs): before(t, begin, end) over each thread's particles (the particles of its stretch)
-// ahead of the bands, each particle's own values only (the pass's first loop, its factors);
-// and after(t, begin, end) over the same particles once every band is done (its last loop,
-// the sums complete).
+// With a pass's own loops in the same run of the team (a run's hand-over to the workers and
+// back costs a crossing of the cores each way: an empty run 0.5 us in one placement of this
+// project's VM's two vCPUs, 0.13 us in the other; a pass's first loop, bands and last loop in
+// three runs took two more a pass): before(t, begin, end) over each thread's particles (those
+// of its stretch) ahead of the bands, each particle's own values only (the pass's first
+// loop: its factors, its sums set to 0); and after(t, begin, end) over the same particles
+// once every band is done (its last loop: the sums complete).
 template <class Visit, class Before, class After>
 void forEachInBands(const CellStencil& cells, Visit&& visit, Before&& before, After&& after) {
     const std::vector<int>& bands = cells.bands();
