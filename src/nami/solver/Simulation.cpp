@@ -361,7 +361,12 @@ void Simulation::step(double dt) {
         absorber_->update(pa_, time_, faceRest_ + paddleDisplacement(time_), *paddle_);
     movePaddle(time_);
     if (damping_.active()) damping_.apply(pa_, dt);
+    if (movesAfterIntegrator()) dropSummary(); // (an integrator's summary: made before these)
     summary(); // (what the time loop asks next, in one loop: StateSummary)
+}
+
+bool Simulation::movesAfterIntegrator() const {
+    return paddle_ || damping_.active();
 }
 
 double Simulation::paddleMove2() const {
@@ -395,7 +400,7 @@ void Simulation::symplecticEuler(double dt) {
     double* __restrict rho = pa_.rho.data(), * __restrict x = pa_.x.data(), * __restrict z = pa_.z.data();
     const double* __restrict ax = ax_.data(), * __restrict az = az_.data();
     const double* __restrict D = D_.data();
-    const bool summaryHere = !paddle_ && !damping_.active(); // (step() moves nothing after)
+    const bool summaryHere = !movesAfterIntegrator();
     struct alignas(64) Part { // per thread (a cache line each at least)
         StateSummary summary;
     };

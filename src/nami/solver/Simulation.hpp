@@ -251,6 +251,9 @@ private:
 
     void interact(bool forces, bool density, bool releaseAtStepStart = false);
     void symplecticEuler(double dt);
+    // Whether step() moves particles after its integrator (the paddle, a damping zone): a
+    // summary the integrator made in its last loop is then dropped and made again.
+    bool movesAfterIntegrator() const;
     // v += dt a for the fluid particles among [begin, end)
     static void updateVelocities(int begin, int end, double dt, const int* type, const double* ax,
                                  const double* az, double* vx, double* vz);
