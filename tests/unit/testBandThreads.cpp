@@ -18,16 +18,27 @@
 using namespace nami;
 using nami::test::scattered;
 
+namespace {
+// 6,000 particles scattered over 4 m x 0.5 m and their stencil (search radius 0.04 m: bands
+// enough to share out over four threads).
+struct ScatteredStencil {
+    Particles pa;
+    CellStencil stencil;
+    explicit ScatteredStencil(unsigned seed) : pa(scattered(6000, 4.0, 0.5, 0.04, seed)) {
+        stencil.build(pa.x, pa.z, pa.type, 0.04);
+    }
+};
+} // namespace
+
 // forEachInBands hands out every band once, never two neighbouring bands at the same time,
 // and an odd band only once both even bands beside it are done (what makes each particle's
 // terms arrive in one order, whatever the thread count). Checked from the order of the bands'
 // starts and ends on 1 to 4 threads, each band's visits made slow enough that the threads
 // overlap.
 TEST(CellStencil, BandsBesideEachOtherNeverRunAtOnce) {
-    const double radius = 0.04;
-    const Particles pa = scattered(6000, 4.0, 0.5, radius, 77u);
-    CellStencil stencil;
-    stencil.build(pa.x, pa.z, pa.type, radius);
+    const ScatteredStencil scene(77u);
+    const Particles& pa = scene.pa;
+    const CellStencil& stencil = scene.stencil;
     const std::vector<int>& bands = stencil.bands();
     const int count = int(bands.size()) - 1;
     ASSERT_GE(count, 16);
@@ -85,10 +96,9 @@ static void keepMin(std::atomic<long>& a, long v) {
     }
 }
 TEST(CellStencil, PassLoopsRunAroundTheBandsOverEachThreadsParticles) {
-    const double radius = 0.04;
-    const Particles pa = scattered(6000, 4.0, 0.5, radius, 79u);
-    CellStencil stencil;
-    stencil.build(pa.x, pa.z, pa.type, radius);
+    const ScatteredStencil scene(79u);
+    const Particles& pa = scene.pa;
+    const CellStencil& stencil = scene.stencil;
     const int n = int(pa.size());
     const int before = omp_get_max_threads();
     for (int threads = 1; threads <= 4; ++threads) {
@@ -142,10 +152,9 @@ TEST(CellStencil, PassLoopsRunAroundTheBandsOverEachThreadsParticles) {
 // order, and each thread's is the particles of the bands it takes in forEachInBands (its
 // stretch); without a stencil for these particles, equal chunks.
 TEST(CellStencil, ParticleRangesAreTheThreadsStretches) {
-    const double radius = 0.04;
-    const Particles pa = scattered(6000, 4.0, 0.5, radius, 78u);
-    CellStencil stencil;
-    stencil.build(pa.x, pa.z, pa.type, radius);
+    const ScatteredStencil scene(78u);
+    const Particles& pa = scene.pa;
+    const CellStencil& stencil = scene.stencil;
     const int n = int(pa.size());
     const std::vector<int>& bands = stencil.bands();
     for (int threads = 1; threads <= 4; ++threads) {
