@@ -183,3 +183,46 @@ TEST(CellStencil, ParticleRangesAreTheThreadsStretches) {
     forEachParticle(&stencil, n, [&](int i) { ++visits[std::size_t(i)]; });
     EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), n);
 }
+
+// The walls' share-out (CellStencil::wallShare, the wall pressure's loop): consecutive
+// shares of walls() that cover it once, with equal counts of the walls that have fluid in
+// reach at first, then shares that follow the speeds the threads showed. A bed under water
+// over its left third only: the walls of each thread's stretch would hold the wet ones
+// unequally.
+TEST(CellStencil, WallSharesHoldEqualCountsOfWetWallsThenFollowTheSpeeds) {
+    Particles pa = scattered(6000, 4.0, 0.5, 0.04, 91u, 0.1);
+    std::vector<std::size_t> keep; // (a subset in order: still in cell order)
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        if (!pa.isFluid(i) || pa.x[i] < 4.0 / 3) keep.push_back(i);
+    pa.permute(keep);
+    CellStencil stencil;
+    stencil.build(pa.x, pa.z, pa.type, 0.04);
+    const std::vector<int>& walls = stencil.walls();
+    int wet = 0;
+    for (const int w : walls)
+        wet += stencil.fluidAmong(std::size_t(w));
+    ASSERT_GT(wet, 100);
+    ASSERT_LT(wet, int(walls.size()) / 2) << "the scene must hold dry walls";
+    EXPECT_EQ(stencil.wetWalls({0, int(walls.size())}), wet);
+    for (int threads = 1; threads <= 4; ++threads) {
+        int next = 0;
+        for (int t = 0; t < threads; ++t) {
+            const CellStencil::WallShare s = stencil.wallShare(t, threads);
+            EXPECT_EQ(s.first, next) << t << " of " << threads;
+            EXPECT_LE(s.first, s.end);
+            EXPECT_NEAR(stencil.wetWalls(s), double(wet) / threads, 1.0) << t << " of " << threads;
+            next = s.end;
+        }
+        EXPECT_EQ(next, int(walls.size())) << threads << " threads";
+    }
+    // Thread 0 twice as fast as thread 1: its share moves a quarter of the way to 2/3.
+    BandBalance& balance = stencil.wallBalance();
+    balance.prepare(2);
+    const int half = stencil.wetWalls(stencil.wallShare(0, 2));
+    balance.record(0, half, 1e-5);
+    balance.record(1, wet - half, 2e-5);
+    balance.update(2);
+    const double expected = wet * (0.75 * 0.5 + 0.25 * 2.0 / 3);
+    EXPECT_NEAR(stencil.wetWalls(stencil.wallShare(0, 2)), expected, 2.0);
+    EXPECT_EQ(stencil.wallShare(0, 2).end, stencil.wallShare(1, 2).first);
+}

@@ -170,6 +170,10 @@ void ThreadTeam::work(int t, unsigned seen) {
     }
 }
 
+int ThreadTeam::threadsOfRun() {
+    return std::max(runThreads, 1);
+}
+
 void ThreadTeam::barrier() {
     if (runThreads <= 1) return;
     const unsigned generation = barrierGeneration_.load(std::memory_order_acquire);

@@ -41,6 +41,8 @@ public:
     }
     // Inside a body: every thread of the run waits here for the others.
     void barrier();
+    // Inside a body: the run's threads (the 'threads' its body was called with); 1 outside.
+    static int threadsOfRun();
     // The most threads a run takes: OpenMP's setting.
     static int maxThreads();
     ~ThreadTeam();

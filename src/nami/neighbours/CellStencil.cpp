@@ -4,6 +4,7 @@
 #include "nami/neighbours/CellList.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -95,7 +96,24 @@ void CellStencil::build(const CellList& cells, const std::vector<double>& x,
             }
         r.openEnded = open;
     });
+    wetWallsBefore_.resize(walls_.size() + 1);
+    wetWallsBefore_[0] = 0;
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+        wetWallsBefore_[k + 1] = wetWallsBefore_[k] + fluidAmong(std::size_t(walls_[k]));
     buildBands(cells);
+}
+
+CellStencil::WallShare CellStencil::wallShare(int t, int threads) const {
+    auto start =
+        [&](int thread) { // the first wall with the thread's share of the wet ones before it
+            if (thread == 0) return 0;
+            if (thread == threads) return int(walls_.size());
+            const long target =
+                std::lround(wetWallsBefore_.back() * wallBalance_.start(thread, threads));
+            return int(std::lower_bound(wetWallsBefore_.begin(), wetWallsBefore_.end(), target) -
+                       wetWallsBefore_.begin());
+        };
+    return {start(t), start(t + 1)};
 }
 
 CellStencil::Stretch CellStencil::stretch(int t, int threads) const {

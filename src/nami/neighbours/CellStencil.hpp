@@ -88,6 +88,22 @@ public:
     // The wall particles, in memory order (the wall pressure's loop: 30 % of a tank's
     // particles, where a loop over all of them spent a fifth of that pass passing fluid by).
     const std::vector<int>& walls() const { return walls_; }
+    // The walls [first, end) of walls() thread t of 'threads' takes in a loop over the walls
+    // that works on those with fluid in reach alone (the wall pressure): its share of them
+    // (wallBalance(): equal at first, then as the loops measured the threads' speeds). Not
+    // the walls of its stretch: the stretches share the pair passes' work, of which the walls
+    // are a part that moves as the water does (the wall pressure's loop over the walls of
+    // each stretch, dam break dx 0.02, 2 threads: 22 us a step on one thread, from 8 to 40
+    // on the other as the water reached the far wall).
+    struct WallShare {
+        int first, end;
+    };
+    WallShare wallShare(int t, int threads) const;
+    // How many walls of [first, end) of walls() have fluid in reach.
+    int wetWalls(WallShare s) const {
+        return wetWallsBefore_[std::size_t(s.end)] - wetWallsBefore_[std::size_t(s.first)];
+    }
+    BandBalance& wallBalance() const { return wallBalance_; }
     // Whether any wall particle is among them (none: no pair of particle i's involves a wall).
     bool wallAmong(std::size_t i) const { return cellHasWall_[std::size_t(cellOf_[i])] != 0; }
     std::size_t size() const { return cellOf_.size(); }
@@ -116,6 +132,7 @@ public:
         std::vector<double>().swap(bandWorkBefore_);
         std::vector<int>().swap(countBefore_);
         std::vector<int>().swap(walls_);
+        std::vector<int>().swap(wetWallsBefore_);
     }
 
 private:
@@ -129,7 +146,8 @@ private:
     std::vector<double> bandWorkBefore_;
     std::vector<int> countBefore_; // the builds' scratch, kept for the next build
     std::vector<int> walls_;
-    mutable BandBalance balance_;
+    std::vector<int> wetWallsBefore_; // walls() with fluid in reach before each place in it
+    mutable BandBalance balance_, wallBalance_;
     void buildBands(const CellList& cells);
 };
 

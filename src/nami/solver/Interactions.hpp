@@ -20,6 +20,7 @@
 #include "nami/solver/PassPrecision.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -35,15 +36,20 @@ struct InteractionParams {
     double contactRadius = 0, contactStrength = 0; // wall contact r0 [m], c0^2/r0; 0 = off
 };
 
-// Fluid pressures from the equation of state (each thread over its particleRange of
-// 'cells').
-inline void updateFluidPressure(Particles& pa, const TaitEos& eos,
-                                const CellStencil* cells = nullptr) {
+// Fluid pressures from the equation of state, of the particles [begin, end).
+inline void updateFluidPressureOver(Particles& pa, const TaitEos& eos, int begin, int end) {
     const int* __restrict type = pa.type.data();
     const double* __restrict rho = pa.rho.data();
     double* __restrict p = pa.p.data();
-    forEachParticle(cells, int(pa.size()), [=](int i) {
+    for (int i = begin; i < end; ++i)
         if (type[i] == 0) p[i] = eos.pressure(rho[i]);
+}
+// The same for all, each thread over its particleRange of 'cells'.
+inline void updateFluidPressure(Particles& pa, const TaitEos& eos,
+                                const CellStencil* cells = nullptr) {
+    ThreadTeam::shared().run([&](int t, int threads) {
+        const auto [begin, end] = particleRange(cells, int(pa.size()), t, threads);
+        updateFluidPressureOver(pa, eos, begin, end);
     });
 }
 
@@ -51,65 +57,103 @@ inline void updateFluidPressure(Particles& pa, const TaitEos& eos,
 //   p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) / sum_f W_wf,
 // clamped at 0 so walls never pull fluid; the density follows from the equation of state.
 // a_w: the paddle's acceleration (horizontal) for its particles, 0 for the fixed walls.
-// 'scratch' holds the new pressures until all are known: the loops read the walls' p and
-// rho too (weighted 0), so none is written while they run.
+// In two halves for a team's threads: extrapolate(), each thread over its share of the
+// walls (CellStencil::wallShare), into 'scratch' once every fluid pressure is known; store()
+// those of the particles [begin, end) into p and rho once every thread's extrapolate() is
+// done (the loops read the walls' p and rho too, weighted 0, so none is written while they
+// run): a thread's own particles, whose factors it fills next, with no wait between.
+template <class K> class WallPressureExtrapolation {
+public:
+    WallPressureExtrapolation(Particles& pa, const CellStencil& cells, const K& kernel,
+                              const InteractionParams& prm, double paddleAcceleration,
+                              std::vector<double>& scratch)
+        : pa_(pa), cells_(cells), kernel_(kernel), prm_(prm),
+          paddleAcceleration_(paddleAcceleration) {
+        scratch.resize(pa.size());
+        newP_ = scratch.data();
+        cells.wallBalance().prepare(ThreadTeam::maxThreads());
+    }
+    void extrapolate(int t, int threads) const {
+        const int n = int(pa_.size());
+        double* __restrict newP = newP_;
+        const double* __restrict x = pa_.x.data(), * __restrict z = pa_.z.data();
+        const double* __restrict p = pa_.p.data(), * __restrict rho = pa_.rho.data();
+        const int* __restrict type = pa_.type.data();
+        const double* __restrict fluid = cells_.fluidWeight();
+        const std::uint8_t* __restrict fluidFlags = cells_.fluidFlags();
+        const K kernel = kernel_;
+        const double gx0 = prm_.g.x, gz = prm_.g.z, paddleA = paddleAcceleration_;
+        const CellStencil& cells = cells_;
+        // (pointers and the kernel as locals of this frame: loads the compiler keeps in
+        // registers, where through the object's members it reloaded them a block)
+        const CellStencil::WallShare share = cells.wallShare(t, threads);
+        const auto started = std::chrono::steady_clock::now();
+        for (int k = share.first; k < share.end; ++k) {
+            const int a = cells.walls()[std::size_t(k)];
+            if (!cells.fluidAmong(std::size_t(a))) { // dry: as with no fluid within the kernel
+                newP[a] = 0;
+                continue;
+            }
+            const Broadcast<double> xw = x[a], zw = z[a];
+            Lanes sumW{}, sumP{}, sumRx{}, sumRz{};
+            forEachCandidateBlock(cells.runs(std::size_t(a)), n, [&](int b0, auto weight) {
+                using T = decltype(weight);
+                if (noFluidAmong<lanesIn<T>>(fluidFlags + b0)) return; // (their terms all 0)
+                const T dx = differenceLanes<T>(xw, x + b0), dz = differenceLanes<T>(zw, z + b0);
+                const T rhoF = loadLanes<T>(rho + b0);
+                const T W = kernel.W(sqrtLanes(dx * dx + dz * dz)) * weight *
+                            loadLanes<T>(fluid + b0); // fluid neighbours only
+                accumulate(sumW, W);
+                accumulate(sumP, loadLanes<T>(p + b0) * W);
+                accumulate(sumRx, rhoF * dx * W);
+                accumulate(sumRz, rhoF * dz * W);
+            });
+            const double sW = sumLanes(sumW);
+            double pw = 0;
+            if (sW > 0) {
+                const double aw = type[a] == int(ParticleType::Paddle) ? paddleA : 0.0;
+                const double gx = gx0 - aw;
+                pw = std::max(0.0,
+                              (sumLanes(sumP) + gx * sumLanes(sumRx) + gz * sumLanes(sumRz)) / sW);
+            }
+            newP[a] = pw;
+        }
+        const std::chrono::duration<double> took = std::chrono::steady_clock::now() - started;
+        cells.wallBalance().record(t, cells.wetWalls(share), took.count());
+    }
+    // After every thread's extrapolate(), by one thread: the shares of the next.
+    void balance(int threads) const { cells_.wallBalance().update(threads); }
+    void store(int begin, int end) const {
+        const std::vector<int>& walls = cells_.walls();
+        const auto first = std::lower_bound(walls.begin(), walls.end(), begin);
+        for (auto w = first; w != walls.end() && *w < end; ++w)
+            pa_.p[std::size_t(*w)] = newP_[*w],
+            pa_.rho[std::size_t(*w)] = prm_.eos.density(newP_[*w]);
+    }
+
+private:
+    Particles& pa_;
+    const CellStencil& cells_;
+    const K& kernel_;
+    const InteractionParams& prm_;
+    double paddleAcceleration_;
+    double* newP_;
+};
+
+// The wall pressures in a run of the team of their own. The solver runs the same halves in
+// the momentum pass's run (Simulation::momentumPass).
 template <class K>
 void updateWallPressure(Particles& pa, const CellStencil& cells, const K& kernel,
                         const InteractionParams& prm, double paddleAcceleration,
                         std::vector<double>& scratch) {
-    const int n = int(pa.size());
-    scratch.resize(pa.size());
-    double* __restrict newP = scratch.data();
-    const double* __restrict x = pa.x.data(), * __restrict z = pa.z.data();
-    const double* __restrict p = pa.p.data(), * __restrict rho = pa.rho.data();
-    const int* __restrict type = pa.type.data();
-    const double* __restrict fluid = cells.fluidWeight();
-    const std::uint8_t* __restrict fluidFlags = cells.fluidFlags();
-    // (pointers and the kernel captured by value, the closure copied into each thread: loads
-    // the compiler keeps in registers, where through references it reloaded them a block)
-    auto extrapolate = [=, &cells, &prm](int w) { // (w a wall particle: CellStencil::walls())
-        if (!cells.fluidAmong(std::size_t(w))) {  // dry: as with no fluid within the kernel
-            newP[w] = 0;
-            return;
-        }
-        const Broadcast<double> xw = x[w], zw = z[w];
-        Lanes sumW{}, sumP{}, sumRx{}, sumRz{};
-        forEachCandidateBlock(cells.runs(std::size_t(w)), n, [&](int b0, auto weight) {
-            using T = decltype(weight);
-            if (noFluidAmong<lanesIn<T>>(fluidFlags + b0)) return; // (their terms all 0)
-            const T dx = differenceLanes<T>(xw, x + b0), dz = differenceLanes<T>(zw, z + b0);
-            const T rhoF = loadLanes<T>(rho + b0);
-            const T W = kernel.W(sqrtLanes(dx * dx + dz * dz)) * weight *
-                        loadLanes<T>(fluid + b0); // fluid neighbours only
-            accumulate(sumW, W);
-            accumulate(sumP, loadLanes<T>(p + b0) * W);
-            accumulate(sumRx, rhoF * dx * W);
-            accumulate(sumRz, rhoF * dz * W);
-        });
-        const double sW = sumLanes(sumW);
-        double pw = 0;
-        if (sW > 0) {
-            const double aw = type[w] == int(ParticleType::Paddle) ? paddleAcceleration : 0.0;
-            const double gx = prm.g.x - aw, gz = prm.g.z;
-            pw = std::max(0.0, (sumLanes(sumP) + gx * sumLanes(sumRx) + gz * sumLanes(sumRz)) / sW);
-        }
-        newP[w] = pw;
-    };
-    // Each thread over the walls of its particleRange (CellStencil::walls()): those beside
-    // the water its passes visit, in its core's caches (dam break dx 0.02, 2 threads: 0.44 s
-    // in all with the walls handed out in chunks of 64, 0.28 s so; one thread 0.47 s).
+    const WallPressureExtrapolation<K> walls(pa, cells, kernel, prm, paddleAcceleration, scratch);
     ThreadTeam& team = ThreadTeam::shared();
-    const std::vector<int>& walls = cells.walls();
     team.run([&](int t, int threads) {
-        const auto [begin, end] = particleRange(&cells, n, t, threads);
-        const auto first = std::lower_bound(walls.begin(), walls.end(), begin);
-        const auto last = std::lower_bound(first, walls.end(), end);
-        auto extrapolateHere = extrapolate;
-        for (auto w = first; w != last; ++w)
-            extrapolateHere(*w);
+        walls.extrapolate(t, threads);
         team.barrier();
-        for (auto w = first; w != last; ++w)
-            pa.p[*w] = newP[*w], pa.rho[*w] = prm.eos.density(newP[*w]);
+        if (t == 0) walls.balance(threads);
+        const auto [begin, end] = particleRange(&cells, int(pa.size()), t, threads);
+        walls.store(begin, end);
     });
 }
 
@@ -209,13 +253,16 @@ inline bool hasFluidNeighbour(int a, const CellStencil::Runs& runs, int n, const
 // (m_a a_a = -m_b a_b), and is summed for a in registers and for b in ax, az; a wall particle
 // visits its later fluid neighbours for their share, its own sums are dropped.
 // S, the precision of the pass's arithmetic, from the factors (ParticleFactorsOf<S>).
+// before(t, begin, end): the caller's loop over each thread's particles in the pass's run of
+// the team, ahead of its first loop (which reads their p and rho: the pressures' update).
 template <class K, MomentumForm M, bool Viscous, bool Gradient = false, class S = double>
 double computeAcceleration(const Particles& pa, const CellStencil& cells, const K& kernel,
                            const InteractionParams& prm, ParticleFactorsOf<S>& f,
                            std::vector<double>& ax, std::vector<double>& az, long& contacts,
                            const std::vector<double>* releaseVx = nullptr,
                            const std::vector<double>* releaseVz = nullptr,
-                           std::vector<S>* gradRhoX = nullptr, std::vector<S>* gradRhoZ = nullptr) {
+                           std::vector<S>* gradRhoX = nullptr, std::vector<S>* gradRhoZ = nullptr,
+                           OwnLoop before = {}) {
     using V = LanesOf<S>;
     constexpr bool single = std::is_same_v<S, float>;
     const int n = int(pa.size());
@@ -280,7 +327,8 @@ double computeAcceleration(const Particles& pa, const CellStencil& cells, const 
     const auto filler = f.filler(pa);
     const bool fillFactors = f.pending != nullptr;
     f.pending = nullptr;
-    auto firstLoop = [&](int, int begin, int end) {
+    auto firstLoop = [&](int t, int begin, int end) {
+        before(t, begin, end);
         fillFactorsThen<!single>(begin, end, fillFactors, filler, prologue);
     };
 

@@ -176,17 +176,18 @@ Simulation::Ledger Simulation::ledger() const {
 
 void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
     refreshNeighbours();
-    updateFluidPressure(pa_, prm_.eos, &stencil_);
-    std::visit(
-        [&](const auto& k) {
-            updateWallPressure(pa_, stencil_, k, prm_, paddleAcceleration_, wallPressure_);
-        },
-        kernel_);
-    if (forces) {
+    if (forces) { // (the pressures in the momentum pass's run of the team)
         if (settings_.scheme.singlePrecision)
             momentumPass(singleFactors_, releaseAtStepStart);
         else
             momentumPass(doubleFactors_, releaseAtStepStart);
+    } else {
+        updateFluidPressure(pa_, prm_.eos, &stencil_);
+        std::visit(
+            [&](const auto& k) {
+                updateWallPressure(pa_, stencil_, k, prm_, paddleAcceleration_, wallPressure_);
+            },
+            kernel_);
     }
     if (density) densityRate();
 }
@@ -210,15 +211,31 @@ template <class S> void Simulation::momentumPass(PassFactors<S>& f, bool release
             }
             const bool ec = settings_.scheme.momentum == MomentumForm::EnergyConserving;
             const bool viscous = prm_.alpha > 0 || prm_.beta > 0;
+            // The pressures first, each thread over its particles: the fluid's from the
+            // equation of state, then the walls' from the fluid's around them (once every
+            // thread's are known), stored once every thread has read them; in the pass's run
+            // of the team, two runs a step fewer than in runs of their own (dam break dx 0.02,
+            // 2 threads: see bench/README.md).
+            const WallPressureExtrapolation<K> walls(pa_, stencil_, k, prm_, paddleAcceleration_,
+                                                     wallPressure_);
+            ThreadTeam& team = ThreadTeam::shared();
+            const auto pressures = [&](int t, int begin, int end) {
+                updateFluidPressureOver(pa_, prm_.eos, begin, end);
+                team.barrier();
+                walls.extrapolate(t, ThreadTeam::threadsOfRun());
+                team.barrier();
+                if (t == 0) walls.balance(ThreadTeam::threadsOfRun());
+                walls.store(begin, end);
+            };
             auto pass = [&](auto withViscosity, auto withGradient) {
                 constexpr bool V = decltype(withViscosity)::value;
                 constexpr bool G = decltype(withGradient)::value;
                 return ec ? computeAcceleration<K, MomentumForm::EnergyConserving, V, G>(
                                 pa_, stencil_, k, prm_, f.momentum, ax_, az_, wallContacts_,
-                                releaseVx, releaseVz, gx, gz)
+                                releaseVx, releaseVz, gx, gz, pressures)
                           : computeAcceleration<K, MomentumForm::Monaghan, V, G>(
                                 pa_, stencil_, k, prm_, f.momentum, ax_, az_, wallContacts_,
-                                releaseVx, releaseVz, gx, gz);
+                                releaseVx, releaseVz, gx, gz, pressures);
             };
             maxAcc_ = viscous ? (gradient ? pass(std::true_type{}, std::true_type{})
                                           : pass(std::true_type{}, std::false_type{}))
