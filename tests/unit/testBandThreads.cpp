@@ -1,7 +1,7 @@
 // The bands' share-out over the threads (forEachInBands, particleRange): every band visited
 // once, never two bands beside each other at once, an odd band after both even bands beside
 // it; the pass's own loops once over each thread's particles, around the bands; the
-// per-particle loops over the threads' stretches.
+// per-particle loops over the threads' stretches; the walls' shares (the wall pressure's).
 #include "ScatteredParticles.hpp"
 #include "nami/neighbours/CellStencil.hpp"
 #include "nami/particles/Particles.hpp"
