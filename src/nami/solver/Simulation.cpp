@@ -41,8 +41,8 @@ Simulation::Simulation(const SimulationSettings& settings, Particles particles)
     if (x1 >= x0)
         domainX0_ = x0 - margin, domainX1_ = x1 + margin, domainZ0_ = z0 - margin, wallsX0_ = x0,
         wallsX1_ = x1, wallTop_ = z1;
-    refreshNeighbours();   // sorted as a restart from this state sorts it
-    interact(true, false); // accelerations of the initial state, for the first time step
+    refreshNeighbours(); // sorted as a restart from this state sorts it
+    interact(false);     // accelerations of the initial state, for the first time step
 }
 
 // Rebuilds the cell stencil when some particle has moved more than skin/2 since the last
@@ -174,21 +174,12 @@ Simulation::Ledger Simulation::ledger() const {
     return l;
 }
 
-void Simulation::interact(bool forces, bool density, bool releaseAtStepStart) {
+void Simulation::interact(bool density, bool releaseAtStepStart) {
     refreshNeighbours();
-    if (forces) { // (the pressures in the momentum pass's run of the team)
-        if (settings_.scheme.singlePrecision)
-            momentumPass(singleFactors_, releaseAtStepStart);
-        else
-            momentumPass(doubleFactors_, releaseAtStepStart);
-    } else {
-        updateFluidPressure(pa_, prm_.eos, &stencil_);
-        std::visit(
-            [&](const auto& k) {
-                updateWallPressure(pa_, stencil_, k, prm_, paddleAcceleration_, wallPressure_);
-            },
-            kernel_);
-    }
+    if (settings_.scheme.singlePrecision) // (the pressures in the momentum pass's run)
+        momentumPass(singleFactors_, releaseAtStepStart);
+    else
+        momentumPass(doubleFactors_, releaseAtStepStart);
     if (density) densityRate();
 }
 
@@ -403,7 +394,7 @@ double Simulation::paddleMove2() const {
 // team, each thread over its particles: two runs a step fewer (dam break dx 0.02, 2 threads:
 // see bench/README.md).
 void Simulation::symplecticEuler(double dt) {
-    interact(true, false);
+    interact(false);
     if (paddle_) { // the paddle's v^{n+1}, at its positions r^n like everything else (the
                    // update below moves the fluid's alone)
         const double U = paddleVelocity(time_ + dt);
@@ -472,7 +463,7 @@ void Simulation::saveStartOfStep() {
 void Simulation::predictorCorrector(double dt) {
     const int n = int(pa_.size());
     const double h = 0.5 * dt;
-    interact(true, true);
+    interact(true);
     saveStartOfStep();
     forEachParticle(&stencil_, n, [&](int i) {
         if (pa_.type[i] != 0) return;
@@ -483,7 +474,7 @@ void Simulation::predictorCorrector(double dt) {
         pa_.rho[i] += h * D_[i];
     });
     movePaddle(time_ + h);
-    interact(true, true, true); // the wall contact released on v^n, as the first stage
+    interact(true, true); // the wall contact released on v^n, as the first stage
     forEachParticle(&stencil_, n, [&](int i) {
         if (pa_.type[i] != 0) return;
         const double vxHalf = vx0_[i] + h * ax_[i], vzHalf = vz0_[i] + h * az_[i];
@@ -502,7 +493,7 @@ void Simulation::predictorCorrector(double dt) {
 // odd and even sequences.
 void Simulation::verlet(double dt) {
     const int n = int(pa_.size());
-    interact(true, true);
+    interact(true);
     const bool euler = verletCount_ % 40 == 0 || vx0_.size() != pa_.size();
     ++verletCount_;
     if (vx0_.size() != pa_.size()) saveStartOfStep();

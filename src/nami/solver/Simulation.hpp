@@ -249,7 +249,10 @@ private:
     void movePaddle(double t);
     long verletCount_ = 0;
 
-    void interact(bool forces, bool density, bool releaseAtStepStart = false);
+    // The stencil refreshed, then the pressures and accelerations at the present state (one
+    // run of the team: momentumPass), with 'density' the density rates too; releaseAtStepStart:
+    // the wall contact's release judged on the step's starting velocities (vx0_, vz0_).
+    void interact(bool density, bool releaseAtStepStart = false);
     void symplecticEuler(double dt);
     // Whether step() moves particles after its integrator (the paddle, a damping zone): a
     // summary the integrator made in its last loop is then dropped and made again.
