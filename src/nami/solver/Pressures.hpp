@@ -62,8 +62,8 @@ public:
         const K kernel = kernel_;
         const double gx0 = prm_.g.x, gz = prm_.g.z, paddleA = paddleAcceleration_;
         const CellStencil& cells = cells_;
-        // (pointers and the kernel as locals of this frame: loads the compiler keeps in
-        // registers, where through the object's members it reloaded them a block)
+        // (pointers and the kernel as locals of this frame, as the loop's closure held them by
+        // value before it became this class: loads the compiler can keep in registers)
         const CellStencil::WallShare share = cells.wallShare(t, threads);
         const auto started = std::chrono::steady_clock::now();
         for (int k = share.first; k < share.end; ++k) {
