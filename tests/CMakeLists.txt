@@ -71,6 +71,9 @@ add_test(NAME cli.instabilityStops
 # else the run stops naming the option; one inside the water stops it either way.
 add_test(NAME cli.straySplash
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/straySplash.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
+# An averaging window past the run's end: a warning at the start, no NaN at the end.
+add_test(NAME cli.overtoppingWindow
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/overtoppingWindow.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
 
 # The dictionary reader under libFuzzer + ASan/UBSan for 60 s, from a seed corpus of the
 # repository's dictionaries (its own clang build in build/fuzz; tests/fuzz/run.sh).

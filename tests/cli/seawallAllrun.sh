@@ -25,6 +25,12 @@ for t in verticalSeawall flareSeawall; do
     # A word that is no option is refused with the usage line.
     ./Allrun bogus > out.log 2>&1 && bad "$t: Allrun bogus succeeded" || ok
     grep -q "usage: ./Allrun \[quick|paper\]" out.log && ok || bad "$t: Allrun bogus gave no usage line"
+    # An averaging window past the end: refused before the run, naming the line and keyword.
+    sed -i 's/averageFrom .*/averageFrom     5;/' system/controlDict
+    ./Allclean > /dev/null; ./Allrun > out.log 2>&1 && bad "$t: Allrun ran with averageFrom after endTime" || ok
+    grep -q "system/controlDict:[0-9]*: keyword 'averageFrom' 5 s is not before endTime 3 s" out.log && ok ||
+        bad "$t: no message naming averageFrom after endTime: $(tail -2 out.log)"
+    [ -e log.waveSPH ] && bad "$t: the solver ran for an empty window" || ok
     sed -i '/averageFrom/d' system/controlDict
     ./Allclean > /dev/null; ./Allrun > out.log 2>&1 && bad "$t: Allrun ran without averageFrom" || ok
     grep -q "no 'averageFrom' in system/controlDict" out.log && ok || bad "$t: no message naming averageFrom"

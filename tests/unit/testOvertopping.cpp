@@ -40,3 +40,24 @@ TEST(OvertoppingCounter, MeanDischargeFromCumulativeVolume) {
     EXPECT_NEAR(meanDischarge(t, v, 2.0, 10.0), 0.003, 1e-12);
     EXPECT_NEAR(meanDischarge(t, v, 0.0, 10.0), 0.003 * 8 / 10, 1e-12);
 }
+
+// The summary line: q in three units over its window; a window with no time of the record
+// (averageFrom after the run's end) reads so, not NaN (the tables and logs never print one).
+TEST(OvertoppingCounter, SummaryGivesTheMeanOrSaysTheWindowIsEmpty) {
+    std::vector<double> t, v;
+    for (int k = 0; k <= 40; ++k)
+        t.push_back(0.1 * k), v.push_back(0.003 * 0.1 * k);
+    const std::string line =
+        dischargeSummary(meanDischarge(t, v, 1.0, 4.0), 1.0, 4.0, 12, 0.012, 4);
+    EXPECT_NE(line.find("mean discharge q over 1-4 s: 0.003 m3/(m s) = 3 l/(s m) = 30 cm3/cm/s"),
+              std::string::npos)
+        << line;
+    EXPECT_NE(line.find("12 particles, 0.012 m3/m overtopped by 4 s"), std::string::npos) << line;
+    const double none = meanDischarge(t, v, 10.0, 4.0); // averageFrom 10 s, the run ended at 4 s
+    EXPECT_FALSE(std::isfinite(none));
+    const std::string empty = dischargeSummary(none, 10.0, 4.0, 0, 0.0, 4);
+    EXPECT_EQ(empty.find("nan"), std::string::npos) << empty;
+    EXPECT_NE(empty.find("no mean discharge q over 10-4 s: the record holds no stretch"),
+              std::string::npos)
+        << empty;
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace nami {
@@ -60,6 +61,22 @@ double meanDischarge(const std::vector<double>& t, const std::vector<double>& v,
     };
     const double a = std::max(t0, t.front()), b = std::min(t1, t.back());
     return b > a ? (at(b) - at(a)) / (b - a) : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string dischargeSummary(double q, double from, double to, long particles, double volume,
+                             double end) {
+    char line[320];
+    if (std::isfinite(q))
+        std::snprintf(line, sizeof line,
+                      "mean discharge q over %g-%g s: %.6g m3/(m s) = %.6g l/(s m) = %.6g "
+                      "cm3/cm/s; %ld particles, %.6g m3/m overtopped by %g s",
+                      from, to, q, 1e3 * q, 1e4 * q, particles, volume, end);
+    else
+        std::snprintf(line, sizeof line,
+                      "no mean discharge q over %g-%g s: the record holds no stretch of time "
+                      "there; %ld particles, %.6g m3/m overtopped by %g s",
+                      from, to, particles, volume, end);
+    return line;
 }
 
 } // namespace nami

@@ -8,6 +8,7 @@
 #include "nami/particles/Particles.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace nami {
@@ -44,5 +45,12 @@ private:
 // interpolation between samples).
 double meanDischarge(const std::vector<double>& t, const std::vector<double>& volume, double t0,
                      double t1);
+
+// The summary line of an overtopping count (the solver's and countOvertopping's): the mean
+// discharge q over [from, to] in three units, then the particles and volume overtopped by
+// 'end'. Where the window holds no stretch of the record (q not finite: averageFrom at or
+// after the run's end, or a record of one sample) it says so: no NaN in the table or the log.
+std::string dischargeSummary(double q, double from, double to, long particles, double volume,
+                             double end);
 
 } // namespace nami

@@ -6,6 +6,7 @@
 //   overtopping { type overtopping; interval 0.01; line 5.3; averageFrom 10; averageTo 30;
 //                 collectBeyond 5.3; }   (default: the line, so counted water cannot return
 //                 and countOvertopping reproduces the count exactly from the snapshots)
+#include "nami/core/InputError.hpp"
 #include "nami/io/TableFile.hpp"
 #include "nami/measurement/OvertoppingCounter.hpp"
 #include "nami/solver/FunctionObject.hpp"
@@ -33,6 +34,15 @@ public:
         from_ = d.getOrDefault<double>("averageFrom", ctx.startTime);
         to_ = d.getOrDefault<double>("averageTo", 1e300);
         if (to_ <= from_) d.fail("averageTo", "must be after averageFrom");
+        if (const Entry* e = d.findEntry("averageFrom"); e && from_ >= ctx.endTime) {
+            // (a run shortened by hand: said at its start, not only in its last line)
+            char what[160];
+            std::snprintf(what, sizeof what,
+                          "keyword 'averageFrom' %g s is not before endTime %g s: no mean "
+                          "discharge will come of it",
+                          from_, ctx.endTime);
+            std::fprintf(stderr, "Warning: %s\n", located(*e->file, e->line, what).c_str());
+        }
         table_.comment(
             "Overtopping through the control line x = " + std::to_string(counter_.xLine()) +
             " m; counted water leaves the computation beyond x = " + std::to_string(collect_) +
@@ -57,9 +67,9 @@ public:
         std::vector<std::int64_t> ids;
         std::vector<double> masses;
         for (std::size_t i = 0; i < pa.size(); ++i)
-            if ((marks[i] == Simulation::strayRemoval || marks[i] == Simulation::overWallsRemoval) &&
-                pa.isFluid(i) &&
-                (pa.x[i] >= counter_.xLine() || counter_.counted(pa.id[i]))) {
+            if ((marks[i] == Simulation::strayRemoval ||
+                 marks[i] == Simulation::overWallsRemoval) &&
+                pa.isFluid(i) && (pa.x[i] >= counter_.xLine() || counter_.counted(pa.id[i]))) {
                 marks[i] = Simulation::overtoppedRemoval;
                 ids.push_back(pa.id[i]), masses.push_back(pa.m[i]);
             }
@@ -67,15 +77,10 @@ public:
     }
     void finish(double time) override {
         const double q = meanDischarge(t_, v_, from_, std::min(to_, time));
-        char line[256];
-        std::snprintf(
-            line, sizeof line,
-            "mean discharge q over %g-%g s: %.6g m3/(m s) = %.6g l/(s m) = %.6g cm3/cm/s; "
-            "%ld particles, %.6g m3/m overtopped by %g s",
-            from_, std::min(to_, time), q, 1e3 * q, 1e4 * q, counter_.count(), counter_.volume(),
-            time);
+        const std::string line = dischargeSummary(q, from_, std::min(to_, time), counter_.count(),
+                                                  counter_.volume(), time);
         table_.comment(line);
-        std::printf("Overtopping '%s': %s\n", name().c_str(), line);
+        std::printf("Overtopping '%s': %s\n", name().c_str(), line.c_str());
     }
 
     std::string stateEntries() const override {

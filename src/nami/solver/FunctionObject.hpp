@@ -24,6 +24,7 @@ struct FunctionObjectContext {
     std::string kernel;
     // The x range the tank's walls span (their particles); measurements must lie inside.
     double tankXMin = -1e300, tankXMax = 1e300;
+    double endTime = 1e300; // the run's (controlDict), for windows that would hold no time
     // Fails on 'keyword' of 'd' if x is outside the tank's walls.
     void requireInsideTank(const Dictionary& d, const std::string& keyword, double x,
                            const std::string& what) const;

@@ -222,6 +222,7 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     }
 
     FunctionObjectContext ctx{caseDir, t0, s.dx, fluid.rho0, s.scheme.h, s.scheme.kernel};
+    ctx.endTime = ctl.endTime;
     {
         // The walls as they stand (the paddle where it is now); 'ref' may have moved into sim.
         const Particles& walls = sim.particles();

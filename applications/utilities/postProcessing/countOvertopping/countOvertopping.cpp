@@ -9,8 +9,8 @@
 // within one write interval (the solver counts it, this utility does not); and between
 // snapshots it knows nothing of timing: its record has the write interval's resolution.
 #include "nami/core/CommandLine.hpp"
-#include "nami/core/TerminalProgress.hpp"
 #include "nami/core/InputError.hpp"
+#include "nami/core/TerminalProgress.hpp"
 #include "nami/core/TimeDirectories.hpp"
 #include "nami/dictionary/DictionaryReader.hpp"
 #include "nami/io/ParticleVtk.hpp"
@@ -100,10 +100,10 @@ int main(int argc, char** argv) {
             progress.advance();
         }
         const double q = nami::meanDischarge(t, v, from, to);
-        std::printf("# mean discharge q over %g-%g s: %.6g m3/(m s) = %.6g l/(s m) = %.6g "
-                    "cm3/cm/s; %ld particles, %.6g m3/m overtopped by %g s\n",
-                    std::max(from, t.front()), std::min(to, t.back()), q, 1e3 * q, 1e4 * q,
-                    counter.count(), counter.volume(), t.back());
+        std::printf("# %s\n",
+                    nami::dischargeSummary(q, std::max(from, t.front()), std::min(to, t.back()),
+                                           counter.count(), counter.volume(), t.back())
+                        .c_str());
         return 0;
     });
 }
