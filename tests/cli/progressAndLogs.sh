@@ -46,6 +46,13 @@ done
 sampleGauges > gauges.tsv 2> /dev/null
 waveStats < gauges.tsv > stats.none && waveStats - < gauges.tsv > stats.dash && cmp -s stats.none stats.dash &&
     [ "$(grep -vc '^#' stats.dash)" -ge 1 ] && ok || bad "waveStats - does not read stdin: $(head -3 stats.dash)"
+# A window that holds no stretch of the record: one line naming the options, exit 1, no table.
+waveStats -from 5 -to 2 gauges.tsv > stats.bad 2> err.bad && bad "waveStats -from 5 -to 2 succeeded" || ok
+grep -q "waveStats: -to 2 s is not after -from 5 s" err.bad && [ ! -s stats.bad ] && ok ||
+    bad "waveStats -from 5 -to 2: $(cat err.bad stats.bad | head -3)"
+waveStats -from 1000 gauges.tsv > stats.bad 2> err.bad && bad "waveStats -from 1000 succeeded" || ok
+grep -q "waveStats: gauges.tsv holds fewer than two samples in t >= 1000 s (its times run 0 s to" err.bad &&
+    [ ! -s stats.bad ] && ok || bad "waveStats -from 1000: $(cat err.bad stats.bad | head -3)"
 g=$(sed -n 's/^# gauge \([^ ]*\) .*/\1/p' gauges.tsv | head -2 | tr '\n' ' ')
 reflectionAnalysis -pair $g -depth 0.5 < gauges.tsv > refl.none 2>&1; reflectionAnalysis - -pair $g -depth 0.5 < gauges.tsv > refl.dash 2>&1
 cmp -s refl.none refl.dash && ok || bad "reflectionAnalysis - differs from stdin: $(head -3 refl.dash)"

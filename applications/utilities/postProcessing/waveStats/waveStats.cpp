@@ -5,9 +5,12 @@
 #include "nami/io/TableReader.hpp"
 #include "nami/measurement/WaveStatistics.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <string>
+#include <vector>
 
 namespace po = boost::program_options;
 
@@ -18,7 +21,8 @@ int main(int argc, char** argv) {
             "Zero-crossing statistics (Goda) of each column of a table whose first "
             "column is time; reads FILE or stdin.",
             false);
-        cl.options().add_options()("file", po::value<std::string>(), "input table (default, or -: stdin)")(
+        cl.options().add_options()("file", po::value<std::string>(),
+                                   "input table (default, or -: stdin)")(
             "from", po::value<double>()->default_value(-1e300, "record start"),
             "start of the analysis window [s]")(
             "to", po::value<double>()->default_value(1e300, "record end"),
@@ -27,19 +31,38 @@ int main(int argc, char** argv) {
         cl.positional("file", 1);
         if (!cl.parse(argc, argv)) return 0;
         nami::Table table;
+        std::string source = "stdin";
         if (cl.has("file") && cl.get<std::string>("file") != "-") {
-            const std::string f = cl.get<std::string>("file");
-            std::ifstream in(f);
-            if (!in) throw nami::InputError("waveStats: cannot open '" + f + "'");
-            table = nami::readTable(in, f);
+            source = cl.get<std::string>("file");
+            std::ifstream in(source);
+            if (!in) throw nami::InputError("waveStats: cannot open '" + source + "'");
+            table = nami::readTable(in, source);
         } else {
-            table = nami::readTable(std::cin, "stdin");
+            table = nami::readTable(std::cin, source);
         }
         if (table.columns.size() < 2 || table.rows() < 2)
             throw nami::InputError(
                 "waveStats: the input holds no time series (need a time column and "
                 "at least one value column)");
         const double from = cl.get<double>("from"), to = cl.get<double>("to");
+        // A window that holds no stretch of the record is an input error, not a table of 0s.
+        auto seconds = [](double t) {
+            char s[32];
+            std::snprintf(s, sizeof s, "%g s", t);
+            return std::string(s);
+        };
+        if (!(to > from))
+            throw nami::InputError("waveStats: -to " + seconds(to) + " is not after -from " +
+                                   seconds(from));
+        const std::vector<double>& time = table.columns[0];
+        std::string window; // as the table's header says it
+        if (from > -1e300) window = "t >= " + seconds(from);
+        if (to < 1e300) window += (window.empty() ? "t <= " : ", t <= ") + seconds(to);
+        if (std::count_if(time.begin(), time.end(),
+                          [&](double t) { return t >= from && t <= to; }) < 2)
+            throw nami::InputError("waveStats: " + source + " holds fewer than two samples in " +
+                                   window + " (its times run " + seconds(time.front()) + " to " +
+                                   seconds(time.back()) + ")");
         const bool down = cl.has("down");
         std::printf("# waveStats: zero-%s-crossing analysis", down ? "down" : "up");
         if (from > -1e300) std::printf(", t >= %g s", from);
