@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
             throw nami::InputError("waveStats: -to " + seconds(to) + " is not after -from " +
                                    seconds(from));
         const std::vector<double>& time = table.columns[0];
-        std::string window; // as the table's header says it
+        std::string window; // (the table's header says it too)
         if (from > -1e300) window = "t >= " + seconds(from);
         if (to < 1e300) window += (window.empty() ? "t <= " : ", t <= ") + seconds(to);
         if (std::count_if(time.begin(), time.end(),
@@ -64,9 +64,8 @@ int main(int argc, char** argv) {
                                    window + " (its times run " + seconds(time.front()) + " to " +
                                    seconds(time.back()) + ")");
         const bool down = cl.has("down");
-        std::printf("# waveStats: zero-%s-crossing analysis", down ? "down" : "up");
-        if (from > -1e300) std::printf(", t >= %g s", from);
-        if (to < 1e300) std::printf(", t <= %g s", to);
+        std::printf("# waveStats: zero-%s-crossing analysis%s%s", down ? "down" : "up",
+                    window.empty() ? "" : ", ", window.c_str());
         std::printf("\n# column\twaves\tHmean\tH1/3\tHmax\tTmean\tmeanLevel\n");
         for (std::size_t c = 1; c < table.columns.size(); ++c) {
             const nami::WaveStatistics s =
