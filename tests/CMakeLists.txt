@@ -8,7 +8,11 @@ target_link_libraries(unitTests PRIVATE nami GTest::gtest GTest::gtest_main)
 target_compile_definitions(unitTests PRIVATE
   NAMI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   NAMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(unitTests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(unitTests DISCOVERY_TIMEOUT 60 TEST_FILTER "-RunQueueDelay.*")
+# The scheduler's queueing is measured against an otherwise idle core: never beside another
+# test (under ctest -j2 its "alone" share once read 0.202 against its bound 0.2).
+gtest_discover_tests(unitTests DISCOVERY_TIMEOUT 60 TEST_FILTER "RunQueueDelay.*"
+  PROPERTIES RUN_SERIAL TRUE)
 
 # Broken dictionaries through the command line: exact message fragment and exit code.
 add_test(NAME cli.brokenDictionaries
