@@ -56,6 +56,31 @@ grep -q "waveStats: gauges.tsv holds fewer than two samples in t >= 1000 s (its 
 g=$(sed -n 's/^# gauge \([^ ]*\) .*/\1/p' gauges.tsv | head -2 | tr '\n' ' ')
 reflectionAnalysis -pair $g -depth 0.5 < gauges.tsv > refl.none 2>&1; reflectionAnalysis - -pair $g -depth 0.5 < gauges.tsv > refl.dash 2>&1
 cmp -s refl.none refl.dash && ok || bad "reflectionAnalysis - differs from stdin: $(head -3 refl.dash)"
+# Its header names the window only where one was given (it ended in a stray " s" without).
+awk 'BEGIN { print "# gauge A x 0"; print "# gauge B x 0.3"; print "# time\tA\tB"
+             for (i = 0; i <= 2000; ++i) { t = 0.01 * i; printf "%g\t%g\t%g\n", t, 0.05 * sin(2 * 3.14159265 * (t / 1.5)), 0.05 * sin(2 * 3.14159265 * (t / 1.5 - 0.1)) } }' > twoGauges.tsv
+reflectionAnalysis -pair A B -depth 0.5 twoGauges.tsv > refl.head 2>&1
+head -1 refl.head | grep -q "spacing 0.3 m, depth 0.5 m$" && ok || bad "reflectionAnalysis's header with no window: $(head -2 refl.head)"
+reflectionAnalysis -pair A B -depth 0.5 -from 2 twoGauges.tsv > refl.head 2>&1
+head -1 refl.head | grep -q "depth 0.5 m, t >= 2 s$" && ok || bad "reflectionAnalysis's header with -from: $(head -2 refl.head)"
+# A number out of its range (nan or inf anywhere; a depth, length, frequency, taper or
+# target that must be positive): one line naming the option and its value, exit 1, no table.
+refuses() { # refuses MESSAGE COMMAND...
+    local want="$1"; shift
+    "$@" > out.range 2> err.range && bad "$* succeeded" || ok
+    grep -qF -- "$want" err.range && [ "$(wc -l < err.range)" = 1 ] && [ ! -s out.range ] && ok ||
+        bad "$*: $(cat err.range out.range | head -3)"
+}
+refuses "countOvertopping: -line nan is not a finite number (see countOvertopping -help)" countOvertopping -line nan
+refuses "waveStats: -from inf is not a finite number" waveStats -from inf gauges.tsv
+refuses "reflectionAnalysis: -depth -0.5 must be > 0" reflectionAnalysis -pair $g -depth -0.5 gauges.tsv
+refuses "reflectionAnalysis: -fLow -1 must be >= 0" reflectionAnalysis -pair $g -depth 0.5 -fLow -1 gauges.tsv
+refuses "oscillation: -length -1 must be > 0" oscillation -file gauges.tsv -length -1 -depth 0.5
+refuses "oscillation: -mode 0 must be > 0" oscillation -file gauges.tsv -mode 0 -length 1 -depth 0.5
+refuses "oscillation: linear theory's period needs both -length and -depth" oscillation -file gauges.tsv -length 1
+refuses "fitWavemaker: -fLow 0 must be > 0" fitWavemaker -target gauges.tsv -fLow 0
+refuses "fitWavemaker: -taper -2 must be >= 0" fitWavemaker -target gauges.tsv -taper -2
+refuses "fitWavemaker: -rmsTarget 0 must be > 0" fitWavemaker -target gauges.tsv -rmsTarget 0
 # Every application answers -help (and -version) with exit 0, even those with required
 # options (they used to refuse -help for the missing option).
 for app in waveSPH particleGen sampleGauges countOvertopping waveStats damBreakErrors oscillation \

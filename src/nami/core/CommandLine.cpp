@@ -3,8 +3,10 @@
 #include "nami/core/InputError.hpp"
 #include "nami/core/Version.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 namespace po = boost::program_options;
 
@@ -22,6 +24,43 @@ CommandLine::CommandLine(std::string application, std::string description, bool 
 
 void CommandLine::positional(const std::string& name, int maxCount) {
     positional_.add(name.c_str(), maxCount);
+}
+
+void CommandLine::positive(std::initializer_list<const char*> options) {
+    positive_.insert(positive_.end(), options.begin(), options.end());
+}
+
+void CommandLine::nonNegative(std::initializer_list<const char*> options) {
+    nonNegative_.insert(nonNegative_.end(), options.begin(), options.end());
+}
+
+void CommandLine::checkRanges() const {
+    auto number = [](const boost::any& v, double& out) {
+        if (v.type() == typeid(double)) return out = boost::any_cast<double>(v), true;
+        if (v.type() == typeid(int)) return out = boost::any_cast<int>(v), true;
+        return false;
+    };
+    auto fail = [&](const std::string& option, double value, const std::string& what) {
+        std::ostringstream text;
+        text << application_ << ": -" << option << " " << value << " " << what << " (see "
+             << application_ << " -help)";
+        throw InputError(text.str());
+    };
+    for (const auto& [option, v] : values_) {
+        double x;
+        if (!v.defaulted() && number(v.value(), x) && !std::isfinite(x))
+            fail(option, x, "is not a finite number");
+    }
+    for (const std::string& option : positive_) {
+        double x;
+        if (values_.count(option) && number(values_[option].value(), x) && !(x > 0))
+            fail(option, x, "must be > 0");
+    }
+    for (const std::string& option : nonNegative_) {
+        double x;
+        if (values_.count(option) && number(values_[option].value(), x) && !(x >= 0))
+            fail(option, x, "must be >= 0");
+    }
 }
 
 bool CommandLine::parse(int argc, char** argv) {
@@ -49,6 +88,7 @@ bool CommandLine::parse(int argc, char** argv) {
     } catch (const po::error& e) {
         throw InputError(application_ + ": " + e.what() + " (see " + application_ + " -help)");
     }
+    checkRanges();
     return true;
 }
 

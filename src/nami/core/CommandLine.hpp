@@ -5,7 +5,9 @@
 #include <boost/program_options.hpp>
 
 #include <functional>
+#include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace nami {
 
@@ -17,6 +19,12 @@ public:
     boost::program_options::options_description& options() { return options_; }
     // Positional arguments (e.g. an input file for waveStats), optional.
     void positional(const std::string& name, int maxCount);
+
+    // Ranges parse() checks once the options are read, each failure one error line naming
+    // the option and its value: every number given must be finite (no nan, no inf), and
+    // these options (double or int) must be > 0 / >= 0 where given.
+    void positive(std::initializer_list<const char*> options);
+    void nonNegative(std::initializer_list<const char*> options);
 
     // Returns false when -help or -version was answered (exit 0). Throws InputError.
     bool parse(int argc, char** argv);
@@ -34,6 +42,9 @@ private:
     boost::program_options::options_description options_;
     boost::program_options::positional_options_description positional_;
     boost::program_options::variables_map values_;
+    std::vector<std::string> positive_, nonNegative_;
+
+    void checkRanges() const;
 };
 
 // Runs 'body' and turns every escaping error into one line on stderr and exit code 1.

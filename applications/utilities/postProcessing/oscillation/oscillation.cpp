@@ -24,7 +24,11 @@ int main(int argc, char** argv) {
             "length", po::value<double>(), "tank length l [m] (standing wave)")(
             "depth", po::value<double>(), "water depth d [m] (standing wave)")(
             "mode", po::value<int>()->default_value(1), "standing-wave mode n");
+        cl.positive({"length", "depth", "mode"});
         if (!cl.parse(argc, argv)) return 0;
+        if (cl.has("length") != cl.has("depth"))
+            throw nami::InputError("oscillation: linear theory's period needs both -length and "
+                                   "-depth (see oscillation -help)");
         const int col = cl.get<int>("column");
         if (col < 1) throw nami::InputError("oscillation: -column must be >= 1");
         nami::Series s = nami::readTableColumns(cl.get<std::string>("file"), 0, col);

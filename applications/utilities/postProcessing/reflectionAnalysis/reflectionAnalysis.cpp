@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
             "fHigh", po::value<double>()->default_value(1e300, "no limit"),
             "highest frequency used [Hz]");
         cl.positional("file", 1);
+        cl.positive({"depth", "spacing", "fHigh"});
+        cl.nonNegative({"fLow"});
         if (!cl.parse(argc, argv)) return 0;
         if (!cl.has("pair") || cl.get<std::vector<std::string>>("pair").size() != 2)
             throw nami::InputError("reflectionAnalysis: give two gauges: -pair G1 G2");
@@ -95,9 +97,9 @@ int main(int argc, char** argv) {
         }
         std::printf("# reflectionAnalysis (Goda & Suzuki 1976): %s-%s, spacing %g m, depth %g m",
                     pair[0].c_str(), pair[1].c_str(), spacing, cl.get<double>("depth"));
-        if (from > -1e300) std::printf(", t >= %g", from);
-        if (to < 1e300) std::printf(", t <= %g", to);
-        std::printf(" s\n# %d components, %.4g-%.4g Hz (0.05 < spacing/L < 0.45)\n", r.components,
+        if (from > -1e300) std::printf(", t >= %g%s", from, to < 1e300 ? "" : " s");
+        if (to < 1e300) std::printf(", t <= %g s", to);
+        std::printf("\n# %d components, %.4g-%.4g Hz (0.05 < spacing/L < 0.45)\n", r.components,
                     r.fLow, r.fHigh);
         std::printf("# Hincident: toward the far end; Hreflected: toward the wavemaker (4 sqrt(m0))\n");
         std::printf("# Hincident\tHreflected\tKr\n%.6g\t%.6g\t%.6g\n", r.incidentHeight,

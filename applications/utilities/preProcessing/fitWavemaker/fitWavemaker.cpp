@@ -125,6 +125,9 @@ int main(int argc, char** argv) {
             "heightTarget", po::value<double>()->default_value(0.02),
             "... and the mean wave height is within this fraction")(
             "compare", "only report how well the last run followed the target");
+        // (a band from 0 Hz would ask the piston for the record's mean: an unbounded stroke)
+        cl.positive({"fLow", "fHigh", "rmsTarget", "heightTarget"});
+        cl.nonNegative({"taper"});
         if (!cl.parse(argc, argv)) return 0;
         const std::string dir = cl.caseDir();
         if (!cl.has("target")) throw nami::InputError("fitWavemaker: give the target record: -target FILE");
