@@ -81,6 +81,12 @@ refuses "oscillation: linear theory's period needs both -length and -depth" osci
 refuses "fitWavemaker: -fLow 0 must be > 0" fitWavemaker -target gauges.tsv -fLow 0
 refuses "fitWavemaker: -taper -2 must be >= 0" fitWavemaker -target gauges.tsv -taper -2
 refuses "fitWavemaker: -rmsTarget 0 must be > 0" fitWavemaker -target gauges.tsv -rmsTarget 0
+# A table holding a non-finite value, or times out of order: its file and line, exit 1.
+printf '# time\tA\n0\t0.1\n0.1\tnan\n0.2\t-0.1\n' > nan.tsv
+refuses "nan.tsv:3: 'nan' is not a finite number" waveStats nan.tsv
+printf '# time\tA\n0\t0.1\n0.2\t0.3\n0.1\t-0.1\n0.3\t0.1\n0.4\t0\n' > unordered.tsv
+refuses "unordered.tsv:4: times must increase (0.1 after 0.2)" waveStats unordered.tsv
+refuses "unordered.tsv:4: times must increase (0.1 after 0.2)" oscillation -file unordered.tsv
 # Every application answers -help (and -version) with exit 0, even those with required
 # options (they used to refuse -help for the missing option).
 for app in waveSPH particleGen sampleGauges countOvertopping waveStats damBreakErrors oscillation \

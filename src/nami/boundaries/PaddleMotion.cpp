@@ -112,7 +112,8 @@ public:
         : x_(std::move(x)), eta_(std::move(eta)), file_(std::move(file)), etaGiven_(etaGiven) {
         const double t0 = x_.front(), t1 = x_.back(), dt = std::min(0.01, (t1 - t0) / 64);
         std::vector<double> X;
-        for (double t = t0; t <= t1; t += dt) X.push_back(x_(t));
+        for (double t = t0; t <= t1; t += dt)
+            X.push_back(x_(t));
         const double fp = X.size() >= 4 ? peakFrequency(X, dt) : 0;
         period_ = fp > 0 ? 1 / fp : 0;
     }
@@ -141,7 +142,8 @@ CubicSpline1D linearTargetElevation(const CubicSpline1D& X, double depth) {
     const double dt = std::min(0.01, (t1 - t0) / 64);
     const std::size_t n = std::size_t((t1 - t0) / dt) + 1;
     std::vector<double> t(n), x(n);
-    for (std::size_t i = 0; i < n; ++i) t[i] = t0 + double(i) * dt, x[i] = X(t[i]) - X(t0);
+    for (std::size_t i = 0; i < n; ++i)
+        t[i] = t0 + double(i) * dt, x[i] = X(t[i]) - X(t0);
     return CubicSpline1D(t, pistonElevation(x, dt, depth, 0.0, FrequencyBand{}));
 }
 
@@ -153,13 +155,10 @@ std::unique_ptr<PaddleMotion> readTimeSeries(const Dictionary& d, double depth,
     const std::string path = name.size() && name[0] == '/' ? name : caseDir + "/constant/" + name;
     std::ifstream in(path);
     if (!in) d.fail("file", "names '" + path + "', which cannot be opened");
-    const Table table = readTable(in, path);
+    const Table table = readTable(in, path, FirstColumn::Time);
     if (table.columns.size() != 2 && table.columns.size() != 3)
         throw InputError(path + ": expected two columns 't X' (or 't U'), or three 't X eta'");
-    std::vector<double> t = table.columns[0], y = table.columns[1];
-    for (std::size_t k = 1; k < t.size(); ++k)
-        if (t[k] <= t[k - 1])
-            throw InputError(path + ": times must increase (row " + std::to_string(k + 1) + ")");
+    std::vector<double> t = table.columns[0], y = table.columns[1]; // (times increase: readTable)
     if (t.size() < 2) throw InputError(path + ": needs at least two rows 't X'");
     if (quantity == "velocity") { // integrate to a displacement (trapezoid), then spline it
         std::vector<double> x(t.size(), 0.0);
@@ -169,7 +168,8 @@ std::unique_ptr<PaddleMotion> readTimeSeries(const Dictionary& d, double depth,
     }
     CubicSpline1D X(t, y);
     const bool etaGiven = table.columns.size() == 3;
-    CubicSpline1D eta = etaGiven ? CubicSpline1D(t, table.columns[2]) : linearTargetElevation(X, depth);
+    CubicSpline1D eta =
+        etaGiven ? CubicSpline1D(t, table.columns[2]) : linearTargetElevation(X, depth);
     return std::make_unique<TimeSeriesPaddle>(std::move(X), std::move(eta), path, etaGiven);
 }
 
@@ -179,13 +179,12 @@ std::unique_ptr<PaddleMotion> readPaddleMotion(const Dictionary& d, double depth
                                                const std::string& caseDir) {
     const std::string type = d.getChoice("type", {"regular", "timeSeries"});
     if (type == "timeSeries") {
-        d.checkKeywords({"type", "file", "quantity", "depth", "activeAbsorption",
-                         "volumeCompensation"});
+        d.checkKeywords(
+            {"type", "file", "quantity", "depth", "activeAbsorption", "volumeCompensation"});
         return readTimeSeries(d, d.getPositiveOrDefault("depth", depth), caseDir);
     }
-    d.checkKeywords(
-        {"type", "waveHeight", "wavePeriod", "depth", "rampPeriods", "secondOrder", "phase",
-         "stopTime", "activeAbsorption", "volumeCompensation"});
+    d.checkKeywords({"type", "waveHeight", "wavePeriod", "depth", "rampPeriods", "secondOrder",
+                     "phase", "stopTime", "activeAbsorption", "volumeCompensation"});
     const double H = d.getPositive("waveHeight");
     const double T = d.getPositive("wavePeriod");
     const double h = d.getPositiveOrDefault("depth", depth);

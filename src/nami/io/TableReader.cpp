@@ -2,12 +2,13 @@
 
 #include "nami/core/InputError.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 namespace nami {
 
-Table readTable(std::istream& in, const std::string& source) {
+Table readTable(std::istream& in, const std::string& source, FirstColumn firstColumn) {
     Table t;
     std::vector<std::vector<std::string>> headers;
     std::string line;
@@ -33,6 +34,8 @@ Table readTable(std::istream& in, const std::string& source) {
             const double v = std::strtod(w.c_str(), &end);
             if (end != w.c_str() + w.size())
                 throw InputError(located(source, lineNo, "expected a number, got '" + w + "'"));
+            if (!std::isfinite(v))
+                throw InputError(located(source, lineNo, "'" + w + "' is not a finite number"));
             row.push_back(v);
         }
         if (t.columns.empty()) t.columns.resize(row.size());
@@ -41,6 +44,12 @@ Table readTable(std::istream& in, const std::string& source) {
                                      "has " + std::to_string(row.size()) +
                                          " columns, the table before it " +
                                          std::to_string(t.columns.size())));
+        if (firstColumn == FirstColumn::Time && !row.empty() && !t.columns[0].empty() &&
+            !(row[0] > t.columns[0].back())) {
+            std::ostringstream times;
+            times << "times must increase (" << row[0] << " after " << t.columns[0].back() << ")";
+            throw InputError(located(source, lineNo, times.str()));
+        }
         for (std::size_t c = 0; c < row.size(); ++c)
             t.columns[c].push_back(row[c]);
     }

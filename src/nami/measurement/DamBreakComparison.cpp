@@ -49,7 +49,7 @@ Series readValidationCsv(const std::string& path) {
 Series readTableColumns(const std::string& path, int timeColumn, int valueColumn) {
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open table");
-    const Table table = readTable(in, path);
+    const Table table = readTable(in, path, FirstColumn::Time);
     if (int(table.columns.size()) <= std::max(timeColumn, valueColumn))
         throw InputError(path + ": has " + std::to_string(table.columns.size()) +
                          " columns, needs " +

@@ -3,10 +3,10 @@
 //   reflectionAnalysis -pair P1 P2 -depth 0.3 -from 20 -to 40 surfaceElevation.dat
 // Gauge positions come from the table's '# gauge NAME x X' lines (as the 'gauges'
 // function object and sampleGauges write them), or -spacing.
+#include "nami/measurement/ReflectionAnalysis.hpp"
 #include "nami/core/CommandLine.hpp"
 #include "nami/core/InputError.hpp"
 #include "nami/io/TableReader.hpp"
-#include "nami/measurement/ReflectionAnalysis.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
         if (!cl.parse(argc, argv)) return 0;
         if (!cl.has("pair") || cl.get<std::vector<std::string>>("pair").size() != 2)
             throw nami::InputError("reflectionAnalysis: give two gauges: -pair G1 G2");
-        if (!cl.has("depth")) throw nami::InputError("reflectionAnalysis: give the depth at the pair: -depth H");
+        if (!cl.has("depth"))
+            throw nami::InputError("reflectionAnalysis: give the depth at the pair: -depth H");
         const auto pair = cl.get<std::vector<std::string>>("pair");
         std::string text, source = "stdin";
         if (cl.has("file") && cl.get<std::string>("file") != "-") {
@@ -62,12 +63,13 @@ int main(int argc, char** argv) {
                 std::istringstream w(line);
                 std::string hash, word, name, xw;
                 double x;
-                if (w >> hash >> word >> name >> xw >> x && hash == "#" && word == "gauge" && xw == "x")
+                if (w >> hash >> word >> name >> xw >> x && hash == "#" && word == "gauge" &&
+                    xw == "x")
                     position[name] = x;
             }
         }
         std::istringstream in(text);
-        const nami::Table t = nami::readTable(in, source);
+        const nami::Table t = nami::readTable(in, source, nami::FirstColumn::Time);
         std::size_t col[2] = {0, 0};
         for (int k = 0; k < 2; ++k) {
             for (std::size_t c = 1; c < t.names.size(); ++c)
@@ -101,7 +103,8 @@ int main(int argc, char** argv) {
         if (to < 1e300) std::printf(", t <= %g s", to);
         std::printf("\n# %d components, %.4g-%.4g Hz (0.05 < spacing/L < 0.45)\n", r.components,
                     r.fLow, r.fHigh);
-        std::printf("# Hincident: toward the far end; Hreflected: toward the wavemaker (4 sqrt(m0))\n");
+        std::printf(
+            "# Hincident: toward the far end; Hreflected: toward the wavemaker (4 sqrt(m0))\n");
         std::printf("# Hincident\tHreflected\tKr\n%.6g\t%.6g\t%.6g\n", r.incidentHeight,
                     r.reflectedHeight, r.coefficient);
         return 0;

@@ -36,9 +36,9 @@ int main(int argc, char** argv) {
             source = cl.get<std::string>("file");
             std::ifstream in(source);
             if (!in) throw nami::InputError("waveStats: cannot open '" + source + "'");
-            table = nami::readTable(in, source);
+            table = nami::readTable(in, source, nami::FirstColumn::Time);
         } else {
-            table = nami::readTable(std::cin, source);
+            table = nami::readTable(std::cin, source, nami::FirstColumn::Time);
         }
         if (table.columns.size() < 2 || table.rows() < 2)
             throw nami::InputError(

@@ -33,7 +33,7 @@ namespace {
 nami::Table readTableFile(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw nami::InputError("fitWavemaker: cannot open '" + path + "'");
-    return nami::readTable(in, path);
+    return nami::readTable(in, path, nami::FirstColumn::Time);
 }
 
 // Column 'name' of the table, or its second column when the table names none such.
@@ -49,10 +49,6 @@ nami::TimeRecord recordColumn(const nami::Table& t, const std::string& name,
         if (required) throw nami::InputError(path + ": has no column '" + name + "'");
         c = 1;
     }
-    for (std::size_t r = 1; r < t.rows(); ++r)
-        if (t.columns[0][r] <= t.columns[0][r - 1])
-            throw nami::InputError(path + ": times must increase (data row " +
-                                   std::to_string(r + 1) + ")");
     return {t.columns[0], t.columns[c]};
 }
 
@@ -80,7 +76,8 @@ nami::TimeRecord computedRecord(const std::string& dir, const std::string& fo,
     return r;
 }
 
-void writePaddleFile(const std::string& path, const nami::PaddleSignal& p, const std::string& about) {
+void writePaddleFile(const std::string& path, const nami::PaddleSignal& p,
+                     const std::string& about) {
     std::ostringstream os;
     os << "# Piston wavemaker motion written by fitWavemaker: " << about << "\n"
        << "# t [s], X displacement [m], eta at the paddle face by linear theory [m]\n"
@@ -130,7 +127,8 @@ int main(int argc, char** argv) {
         cl.nonNegative({"taper"});
         if (!cl.parse(argc, argv)) return 0;
         const std::string dir = cl.caseDir();
-        if (!cl.has("target")) throw nami::InputError("fitWavemaker: give the target record: -target FILE");
+        if (!cl.has("target"))
+            throw nami::InputError("fitWavemaker: give the target record: -target FILE");
         const std::string targetPath = cl.get<std::string>("target");
         const std::string gauge = cl.get<std::string>("gauge");
         const nami::TimeRecord target = nami::uniformRecord(recordColumn(
@@ -146,12 +144,14 @@ int main(int argc, char** argv) {
         if (wm->get<std::string>("type") != "timeSeries")
             wm->fail("type", "must be timeSeries for fitWavemaker (its 'file' is what it writes)");
         const std::string file = wm->get<std::string>("file");
-        const std::string paddlePath = file.size() && file[0] == '/' ? file : dir + "/constant/" + file;
+        const std::string paddlePath =
+            file.size() && file[0] == '/' ? file : dir + "/constant/" + file;
 
         // Flume: depth and paddle face from the initial particles, gauge x from controlDict.
         const nami::MeasurementContext ctx = nami::readMeasurementContext(dir);
         const auto times = nami::listTimeDirectories(dir, "particles.vtu");
-        const nami::Particles pa = nami::readParticlesVtu(dir + "/" + times.front().name + "/particles.vtu");
+        const nami::Particles pa =
+            nami::readParticlesVtu(dir + "/" + times.front().name + "/particles.vtu");
         double face = -1e300;
         for (std::size_t i = 0; i < pa.size(); ++i)
             if (pa.type[i] == int(nami::ParticleType::Paddle)) face = std::max(face, pa.x[i]);
@@ -164,7 +164,9 @@ int main(int argc, char** argv) {
         if (cl.has("x")) {
             gx = cl.get<double>("x");
         } else {
-            if (!fo) throw nami::InputError("fitWavemaker: system/controlDict has no 'gauges' function object (or give -x)");
+            if (!fo)
+                throw nami::InputError("fitWavemaker: system/controlDict has no 'gauges' function "
+                                       "object (or give -x)");
             bool found = false;
             for (const nami::Gauge& g :
                  nami::readGaugeSettings(*fo, ctx.dx, {"type", "interval"}).gauges)
@@ -174,50 +176,60 @@ int main(int argc, char** argv) {
         nami::WavemakerFitSettings s;
         s.depth = wm->getPositiveOrDefault("depth", nami::waterDepth(pa, ctx.dx));
         s.distance = gx - face;
-        if (s.distance < 0) throw nami::InputError("fitWavemaker: the gauge is behind the paddle face");
+        if (s.distance < 0)
+            throw nami::InputError("fitWavemaker: the gauge is behind the paddle face");
         const double dt = (target.t.back() - target.t.front()) / double(target.t.size() - 1);
         const double fp = nami::peakFrequency(target.y, dt);
         s.band.low = cl.has("fLow") ? cl.get<double>("fLow") : 0.5 * fp;
         s.band.high = cl.has("fHigh") ? cl.get<double>("fHigh") : 2 * fp;
-        if (s.band.low >= s.band.high) throw nami::InputError("fitWavemaker: -fLow must be below -fHigh");
+        if (s.band.low >= s.band.high)
+            throw nami::InputError("fitWavemaker: -fLow must be below -fHigh");
         s.taper = cl.has("taper") ? cl.get<double>("taper") : 2 / fp;
         s.relaxation = cl.get<double>("relax");
         if (s.relaxation <= 0 || s.relaxation > 1)
             throw nami::InputError("fitWavemaker: -relax must be in (0, 1]");
         const double from = cl.has("from") ? cl.get<double>("from") : target.t.front() + s.taper;
         const double to = cl.has("to") ? cl.get<double>("to") : target.t.back() - s.taper;
-        if (from >= to) throw nami::InputError("fitWavemaker: the comparison window is empty (-from, -to, -taper)");
+        if (from >= to)
+            throw nami::InputError(
+                "fitWavemaker: the comparison window is empty (-from, -to, -taper)");
 
         char about[320];
-        std::snprintf(about, sizeof about,
-                      "target %s at x = %g m (%g m from the paddle face), depth %g m, peak %.4g Hz, "
-                      "band %.4g-%.4g Hz, taper %g s",
-                      targetPath.c_str(), gx, s.distance, s.depth, fp, s.band.low, s.band.high, s.taper);
+        std::snprintf(
+            about, sizeof about,
+            "target %s at x = %g m (%g m from the paddle face), depth %g m, peak %.4g Hz, "
+            "band %.4g-%.4g Hz, taper %g s",
+            targetPath.c_str(), gx, s.distance, s.depth, fp, s.band.low, s.band.high, s.taper);
         std::printf("# fitWavemaker: %s\n", about);
         if (!cl.has("correct") && !cl.has("compare")) {
-            writePaddleFile(paddlePath, nami::firstGuessPaddle(target, s), std::string(about) + ", first guess");
+            writePaddleFile(paddlePath, nami::firstGuessPaddle(target, s),
+                            std::string(about) + ", first guess");
             std::printf("# first guess (linear piston theory) written to %s\n", paddlePath.c_str());
             fs::remove(dir + "/postProcessing/fitWavemaker/iterations.dat");
             return 0;
         }
-        const nami::TimeRecord computed = computedRecord(dir, foName.empty() ? "gauges" : foName, gauge);
+        const nami::TimeRecord computed =
+            computedRecord(dir, foName.empty() ? "gauges" : foName, gauge);
         // A run shorter than the record is compared (and corrects) over its own stretch.
         const double runTo = std::min(to, computed.t.back() - s.taper);
         if (runTo <= from)
             throw nami::InputError("fitWavemaker: the run's record ends at " +
-                                   std::to_string(computed.t.back()) + " s, before the comparison window");
+                                   std::to_string(computed.t.back()) +
+                                   " s, before the comparison window");
         const nami::RecordMismatch m = nami::compareRecords(target, computed, from, runTo);
         const fs::path logPath = fs::path(dir) / "postProcessing/fitWavemaker/iterations.dat";
         int iteration = 1;
         if (fs::exists(logPath)) {
             std::ifstream in(logPath);
             std::string line;
-            while (std::getline(in, line)) iteration += !line.empty() && line[0] != '#';
+            while (std::getline(in, line))
+                iteration += !line.empty() && line[0] != '#';
         }
         char row[200];
         std::snprintf(row, sizeof row, "%d\t%.5f\t%.5f\t%.5f\t%+.5f\n", iteration, m.rmsOverStd,
                       m.targetMeanHeight, m.computedMeanHeight, m.heightError());
-        std::printf("# the run's record at %s against the target, %g <= t <= %g s\n", gauge.c_str(), from, runTo);
+        std::printf("# the run's record at %s against the target, %g <= t <= %g s\n", gauge.c_str(),
+                    from, runTo);
         std::printf("# iteration\trmsOverStd\tHmeanTarget\tHmeanComputed\theightError\n%s", row);
         fs::create_directories(logPath.parent_path());
         const bool fresh = !fs::exists(logPath);
@@ -238,11 +250,13 @@ int main(int argc, char** argv) {
         }
 
         const nami::Table current = readTableFile(paddlePath);
-        if (current.columns.size() < 2) throw nami::InputError(paddlePath + ": expected columns 't X [eta]'");
+        if (current.columns.size() < 2)
+            throw nami::InputError(paddlePath + ": expected columns 't X [eta]'");
         nami::PaddleSignal p;
         p.t = current.columns[0], p.X = current.columns[1];
         writePaddleFile(paddlePath, nami::correctedPaddle(p, target, computed, s),
-                        std::string(about) + ", corrected " + std::to_string(iteration) + " time(s)");
+                        std::string(about) + ", corrected " + std::to_string(iteration) +
+                            " time(s)");
         std::printf("# corrected motion written to %s\n", paddlePath.c_str());
         return 0;
     });
