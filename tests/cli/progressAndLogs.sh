@@ -87,6 +87,8 @@ refuses "nan.tsv:3: 'nan' is not a finite number" waveStats nan.tsv
 printf '# time\tA\n0\t0.1\n0.2\t0.3\n0.1\t-0.1\n0.3\t0.1\n0.4\t0\n' > unordered.tsv
 refuses "unordered.tsv:4: times must increase (0.1 after 0.2)" waveStats unordered.tsv
 refuses "unordered.tsv:4: times must increase (0.1 after 0.2)" oscillation -file unordered.tsv
+printf '# time\tA\n0\t0.1\n0.1\t-0.2\n0.2\t0.2\n0.3\t0.1\n0.4\t-0.2\n' > oneCrossing.tsv
+refuses "oneCrossing.tsv: column 1 crosses its mean upwards 1 time(s) in the window: no period to measure (needs 2)" oscillation -file oneCrossing.tsv
 # Every application answers -help (and -version) with exit 0, even those with required
 # options (they used to refuse -help for the missing option).
 for app in waveSPH particleGen sampleGauges countOvertopping waveStats damBreakErrors oscillation \

@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
             throw nami::InputError(cl.get<std::string>("file") + ": too few rows to analyse");
         const double mean = std::accumulate(w.y.begin(), w.y.end(), 0.0) / double(w.y.size());
         const nami::OscillationAnalysis a = nami::analyseOscillation(w.t, w.y, mean);
+        if (a.upCrossings.size() < 2) // (it printed a period of 0 s and no loss)
+            throw nami::InputError(cl.get<std::string>("file") + ": column " + std::to_string(col) +
+                                   " crosses its mean upwards " +
+                                   std::to_string(a.upCrossings.size()) +
+                                   " time(s) in the window: no period to measure (needs 2)");
         std::printf("# %s period %.5g s, %zu up-crossings, amplitude loss %.4g %% per period, "
                     "decay rate %.4g 1/s",
                     cl.get<std::string>("label").c_str(), a.period, a.upCrossings.size(),
