@@ -73,9 +73,17 @@ int main(int argc, char** argv) {
         nami::OvertoppingCounter counter(line, ctx.rho0);
         std::unordered_map<std::int64_t, double> seaward; // fluid ids last seen seaward, with mass
         std::vector<double> t, v;
-        std::printf("# Overtopping through the control line x = %g m, from saved time folders\n",
-                    line);
-        std::printf("# time\tvolume[m3/m]\tparticles\n");
+        // The whole table first: a damaged time folder met halfway leaves no half table.
+        std::string table;
+        {
+            char head[128];
+            std::snprintf(head, sizeof head,
+                          "# Overtopping through the control line x = %g m, from saved time "
+                          "folders\n",
+                          line);
+            table += head;
+        }
+        table += "# time\tvolume[m3/m]\tparticles\n";
         nami::TerminalProgress progress("countOvertopping", times.size(), "time folders");
         for (const auto& td : times) {
             nami::ParticleFileInfo info;
@@ -93,17 +101,16 @@ int main(int argc, char** argv) {
             seaward.clear();
             for (std::size_t i = 0; i < pa.size(); ++i)
                 if (pa.isFluid(i) && !counter.counted(pa.id[i])) seaward[pa.id[i]] = pa.m[i];
-            std::printf(
-                "%s\n",
-                nami::formatRow({info.time, counter.volume(), double(counter.count())}).c_str());
+            table += nami::formatRow({info.time, counter.volume(), double(counter.count())}) + "\n";
             t.push_back(info.time), v.push_back(counter.volume());
             progress.advance();
         }
         const double q = nami::meanDischarge(t, v, from, to);
-        std::printf("# %s\n",
-                    nami::dischargeSummary(q, std::max(from, t.front()), std::min(to, t.back()),
-                                           counter.count(), counter.volume(), t.back())
-                        .c_str());
+        table += "# " +
+                 nami::dischargeSummary(q, std::max(from, t.front()), std::min(to, t.back()),
+                                        counter.count(), counter.volume(), t.back()) +
+                 "\n";
+        std::fputs(table.c_str(), stdout);
         return 0;
     });
 }

@@ -2,10 +2,11 @@
 // with the same code as the in-run 'gauges' function object: a table on stdout, or with
 // -write the in-run file layout under postProcessing/<name>Sampled/<firstTime>/.
 #include "nami/core/CommandLine.hpp"
-#include "nami/core/TerminalProgress.hpp"
 #include "nami/core/InputError.hpp"
+#include "nami/core/TerminalProgress.hpp"
 #include "nami/core/TimeDirectories.hpp"
 #include "nami/dictionary/DictionaryReader.hpp"
+#include "nami/io/AtomicFile.hpp"
 #include "nami/io/ParticleVtk.hpp"
 #include "nami/io/TableFile.hpp"
 #include "nami/measurement/GaugeTable.hpp"
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 namespace po = boost::program_options;
 
@@ -65,17 +67,11 @@ int main(int argc, char** argv) {
             throw nami::InputError("sampleGauges: no time folder in '" + dir + "' matches -time " +
                                    cl.get<std::string>("time"));
 
-        std::unique_ptr<nami::TableFile> out;
-        if (cl.has("write"))
-            out = std::make_unique<nami::TableFile>(nami::postProcessingPath(
-                dir, name + "Sampled", times.front().time, "surfaceElevation.dat"));
-        const auto header = nami::gaugeHeader(gauges.settings());
-        for (const auto& line : header) {
-            if (out)
-                out->comment(line);
-            else
-                std::printf("# %s\n", line.c_str());
-        }
+        // The whole table first: a damaged time folder met halfway leaves no half table on
+        // stdout, and -write replaces an older file only once every folder has been read.
+        std::string table;
+        for (const auto& line : nami::gaugeHeader(gauges.settings()))
+            table += "# " + line + "\n";
         nami::TerminalProgress progress("sampleGauges", times.size(), "time folders");
         for (const auto& t : times) {
             nami::ParticleFileInfo info;
@@ -84,11 +80,16 @@ int main(int argc, char** argv) {
             std::vector<double> row{info.time};
             for (double e : gauges.measure(pa))
                 row.push_back(e);
-            if (out)
-                out->row(row);
-            else
-                std::printf("%s\n", nami::formatRow(row).c_str());
+            table += nami::formatRow(row) + "\n";
             progress.advance();
+        }
+        if (cl.has("write")) {
+            const std::filesystem::path path = nami::postProcessingPath(
+                dir, name + "Sampled", times.front().time, "surfaceElevation.dat");
+            std::filesystem::create_directories(path.parent_path());
+            nami::writeTextAtomically(path.string(), table);
+        } else {
+            std::fputs(table.c_str(), stdout);
         }
         return 0;
     });
