@@ -1,5 +1,8 @@
 #include "nami/solver/FunctionObject.hpp"
 
+#include "nami/core/InputError.hpp"
+
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -24,13 +27,33 @@ std::vector<std::string> functionObjectTypes() {
     return t;
 }
 
+void FunctionObjectContext::setTankFrom(const Particles& pa) {
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        if (!pa.isFluid(i)) lo = std::min(lo, pa.x[i]), hi = std::max(hi, pa.x[i]);
+    if (hi >= lo) tankXMin = lo, tankXMax = hi;
+}
+
+namespace {
+std::string outsideTheTank(const std::string& what, double x, double lo, double hi) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "puts %s at x = %g m, outside the tank (its walls span x = %g to %g m)",
+                  what.c_str(), x, lo, hi);
+    return msg;
+}
+} // namespace
+
 void FunctionObjectContext::requireInsideTank(const Dictionary& d, const std::string& keyword,
                                               double x, const std::string& what) const {
     if (x >= tankXMin && x <= tankXMax) return;
-    char msg[256];
-    std::snprintf(msg, sizeof msg, "puts %s at x = %g m, outside the tank (its walls span x = %g to %g m)",
-                  what.c_str(), x, tankXMin, tankXMax);
-    d.fail(keyword, msg);
+    d.fail(keyword, outsideTheTank(what, x, tankXMin, tankXMax));
+}
+
+void FunctionObjectContext::requireInsideTank(const std::string& option, double x,
+                                              const std::string& what) const {
+    if (x >= tankXMin && x <= tankXMax) return;
+    throw InputError(option + " " + outsideTheTank(what, x, tankXMin, tankXMax));
 }
 
 const Dictionary* findFunctionObject(const Dictionary& controlDict, const std::string& type,

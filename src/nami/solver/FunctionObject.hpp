@@ -25,9 +25,13 @@ struct FunctionObjectContext {
     // The x range the tank's walls span (their particles); measurements must lie inside.
     double tankXMin = -1e300, tankXMax = 1e300;
     double endTime = 1e300; // the run's (controlDict), for windows that would hold no time
+    // The x range from the wall particles of 'pa' (the paddle where it stands in pa).
+    void setTankFrom(const Particles& pa);
     // Fails on 'keyword' of 'd' if x is outside the tank's walls.
     void requireInsideTank(const Dictionary& d, const std::string& keyword, double x,
                            const std::string& what) const;
+    // The same words for a place given on a utility's command line (InputError).
+    void requireInsideTank(const std::string& option, double x, const std::string& what) const;
 };
 
 class FunctionObject {

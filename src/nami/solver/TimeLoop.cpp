@@ -223,14 +223,7 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
 
     FunctionObjectContext ctx{caseDir, t0, s.dx, fluid.rho0, s.scheme.h, s.scheme.kernel};
     ctx.endTime = ctl.endTime;
-    {
-        // The walls as they stand (the paddle where it is now); 'ref' may have moved into sim.
-        const Particles& walls = sim.particles();
-        double lo = 1e300, hi = -1e300;
-        for (std::size_t i = 0; i < walls.size(); ++i)
-            if (!walls.isFluid(i)) lo = std::min(lo, walls.x[i]), hi = std::max(hi, walls.x[i]);
-        if (hi >= lo) ctx.tankXMin = lo, ctx.tankXMax = hi;
-    }
+    ctx.setTankFrom(sim.particles()); // the walls as they stand ('ref' may have moved into sim)
     auto functions = makeFunctionObjects(dicts.controlDict->findDict("functions"), ctx);
     for (auto& f : functions)
         if (const Dictionary* st = haveState ? saved.functionObjectState(f->name()) : nullptr)

@@ -48,8 +48,9 @@ int main(int argc, char** argv) {
         if (haveLine) line = cl.get<double>("line");
         auto control = nami::readDictionary(dir + "/system/controlDict", "system/controlDict");
         const std::string name = cl.has("name") ? cl.get<std::string>("name") : "";
+        const nami::Dictionary* lineDict = nullptr; // where the line came from, if not -line
         if (const nami::Dictionary* fo = nami::findFunctionObject(*control, "overtopping", name)) {
-            if (!haveLine) line = fo->get<double>("line"), haveLine = true;
+            if (!haveLine) line = fo->get<double>("line"), haveLine = true, lineDict = fo;
             from = fo->getOrDefault<double>("averageFrom", from);
             to = fo->getOrDefault<double>("averageTo", to);
         }
@@ -89,6 +90,14 @@ int main(int argc, char** argv) {
             nami::ParticleFileInfo info;
             const nami::Particles pa =
                 nami::readParticlesVtu(dir + "/" + td.name + "/particles.vtu", &info);
+            if (&td == &times.front()) { // the line inside the tank, as the solver asks
+                nami::FunctionObjectContext tank;
+                tank.setTankFrom(pa);
+                if (lineDict)
+                    tank.requireInsideTank(*lineDict, "line", line, "the control line");
+                else
+                    tank.requireInsideTank("countOvertopping: -line", line, "the control line");
+            }
             std::unordered_map<std::int64_t, double> present;
             for (std::size_t i = 0; i < pa.size(); ++i)
                 if (pa.isFluid(i)) present[pa.id[i]] = pa.m[i];

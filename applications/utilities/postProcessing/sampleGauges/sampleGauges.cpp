@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
         const nami::MeasurementContext ctx = nami::readMeasurementContext(dir);
 
         std::unique_ptr<nami::Dictionary> file;
-        const nami::Dictionary* gaugeDict = nullptr;
+        const nami::Dictionary* gaugeDict = nullptr; // (its file and lines name what is wrong)
         std::string name = cl.has("name") ? cl.get<std::string>("name") : "";
         if (cl.has("dict")) {
             const std::string f = cl.get<std::string>("dict");
@@ -77,6 +77,13 @@ int main(int argc, char** argv) {
             nami::ParticleFileInfo info;
             const nami::Particles pa =
                 nami::readParticlesVtu(dir + "/" + t.name + "/particles.vtu", &info);
+            if (&t == &times.front()) { // the gauges inside the tank, as the solver asks
+                nami::FunctionObjectContext tank;
+                tank.setTankFrom(pa);
+                const nami::Dictionary& list = gaugeDict->subDict("gauges");
+                for (const auto& g : gauges.settings().gauges)
+                    tank.requireInsideTank(list, g.name, g.x, "gauge '" + g.name + "'");
+            }
             std::vector<double> row{info.time};
             for (double e : gauges.measure(pa))
                 row.push_back(e);
