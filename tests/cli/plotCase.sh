@@ -27,6 +27,9 @@ expect() { # message fragment, then the command
         || bad "'$*': exit $rc, '$err' (want exit 1 and '$frag')"
 }
 expect "case folder 'nowhere' not found" plotCase -case nowhere
+# argparse's own errors (usage and exit 2) in the tools' form: one line, exit 1.
+expect "plotCase: argument -from: invalid finite value: 'nan' (see plotCase -help)" plotCase -case "$case" -from nan
+expect "plotCase: unrecognized arguments: -bogus (see plotCase -help)" plotCase -case "$case" -bogus
 expect "-from 5 is not before -to 2" plotCase -case "$case" -from 5 -to 2
 printf '# time G1\n0 0.1\n0.1 abc\n' > "$work/broken.dat"
 expect "broken.dat:3: not a row of numbers" plotCase -case "$case" -measured "$work/broken.dat"

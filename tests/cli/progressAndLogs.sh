@@ -92,7 +92,7 @@ refuses "oneCrossing.tsv: column 1 crosses its mean upwards 1 time(s) in the win
 # Every application answers -help (and -version) with exit 0, even those with required
 # options (they used to refuse -help for the missing option).
 for app in waveSPH particleGen sampleGauges countOvertopping waveStats damBreakErrors oscillation \
-           fitWavemaker reflectionAnalysis dictCheck; do
+           fitWavemaker reflectionAnalysis dictCheck plotCase; do
     $app -help > help.$app 2>&1 && head -1 help.$app | grep -q "^Usage: $app" && ok || bad "$app -help: $(head -2 help.$app)"
     $app -version 2>&1 | grep -q "^$app (NamiSPH)" && ok || bad "$app -version fails"
 done
