@@ -4,7 +4,8 @@
 # and no file it wrote holds a NaN (issue #7). Three ways to go bad on a coarse still tank:
 # a fixed step 10x the stable one (blow-up), a tank without its right wall (water escapes
 # the domain), and a minimum step above the stable one (time-step collapse); and a dam break
-# in a tank lower than its run-up (the splash goes over the walls: told so, not "through").
+# in a tank lower than its run-up (the splash goes over the walls: told so, not "through");
+# and a strong density diffusion that the step's own limit keeps from blowing up.
 set -u
 . "$(dirname "$0")/common.sh"
 
@@ -46,5 +47,21 @@ attempt escape "sed -i 's/walls   (left right bottom);/walls (left bottom);/' co
 attempt overTheTop "sed -i 's/max     (5 3);/max     (3 2);/; s/^endTime .*/endTime 3;/' constant/geometryDict system/controlDict" \
     "escaped the domain over the top of the walls" damBreak "Raise the walls"
 attempt collapse "sed -i 's/^maxCourant .*/maxCourant 0.2;\nminDeltaT 0.01;/' system/controlDict" "the time step collapsed"
+
+# A strong density diffusion is an explicit diffusion of rho (coefficient delta h c0): the
+# step keeps to 0.25 h / (delta c0) as well. The dam break at dx 0.04 with delta 3 blew up at
+# step 10-21 (density below 0.7 rho0) when only the acoustic step held it; it runs now, the
+# header naming the limit: 0.25 x 0.08 m / (3 x 10 sqrt(9.81 x 2) m/s) = 1.51e-4 s.
+dir="$work/strongDiffusion"
+coarseCopy damBreak "$dir" 0.04
+sed -i 's/^endTime .*/endTime 0.4;/' "$dir/system/controlDict"
+echo 'densityDiffusion { delta 3; }' >> "$dir/system/sphSchemes"
+(cd "$dir" && particleGen > log.particleGen 2>&1 && timeout 120 waveSPH > log 2> err); rc=$?
+[ "$rc" = 0 ] && [ ! -s "$dir/err" ] && grep -q '^End: ' "$dir/log" && ok || bad "delta 3: exit $rc: $(head -c 300 "$dir/err")"
+limit=$(awk 'BEGIN { printf "%.3g", 0.25 * 0.08 / (3 * 10 * sqrt(9.81 * 2)) }')
+grep -q "^Time .*density diffusion at most $limit s" "$dir/log" && ok || bad "delta 3: header lacks the limit $limit s: $(grep '^Time  ' "$dir/log")"
+steps=$(sed -n 's/^End: \([0-9]*\) steps.*/\1/p' "$dir/log")
+awk -v n="$steps" -v l="$limit" 'BEGIN { exit !(n >= 0.4 / l) }' && ok || bad "delta 3: $steps steps, fewer than 0.4 s / $limit s"
+noNaN "$dir" && ok || bad "delta 3: NaN or Inf in the files written"
 
 finish

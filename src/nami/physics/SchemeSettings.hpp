@@ -11,7 +11,8 @@
 //                 predictorCorrector Monaghan's midpoint predictor-corrector (2 force passes)
 //                 verlet             DualSPHysics-style Verlet, Euler step every 40
 //   artificialViscosity { alpha 0.01; beta 0; }   Monaghan (1992); fluid-fluid only
-//   densityDiffusion    { delta 0.1; model molteniColagrossi; }   fluid-fluid only:
+//   densityDiffusion    { delta 0.1; model molteniColagrossi; }   fluid-fluid only (the
+//                                   step then keeps to 0.25 h / (delta c0) too: Simulation.hpp):
 //       model molteniColagrossi (default)  Molteni & Colagrossi (2009) with Fourtakas et al.'s
 //                                          (2019) hydrostatic correction
 //       model deltaSPH                     Antuono et al. (2010): the difference less its linear
@@ -49,7 +50,7 @@ struct SchemeSettings {
     double alpha = 0, beta = 0; // artificial viscosity
     double delta = 0;           // density diffusion (0: off)
     DiffusionModel diffusionModel = DiffusionModel::MolteniColagrossi;
-    double contactRadius = 0.7; // wall contact radius / dx (0: off)
+    double contactRadius = 0.7;   // wall contact radius / dx (0: off)
     bool singlePrecision = false; // the pair passes' arithmetic in float
 
     std::string momentumName() const;

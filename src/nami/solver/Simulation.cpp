@@ -531,7 +531,13 @@ double Simulation::stableTimeStep() const {
     const double cMax = settings_.eos.soundSpeed(most.maxRho);
     const double dtAcoustic = settings_.courant * h / (cMax + std::sqrt(most.maxV2));
     const double dtForce = maxAcc_ > 0 ? settings_.forceFactor * std::sqrt(h / maxAcc_) : 1e300;
-    return std::min(dtAcoustic, dtForce);
+    return std::min({dtAcoustic, dtForce, diffusionTimeStep()});
+}
+
+double Simulation::diffusionTimeStep() const {
+    const double delta = settings_.scheme.delta;
+    return delta > 0 ? settings_.diffusionFactor * settings_.scheme.h / (delta * settings_.eos.c0)
+                     : 1e300;
 }
 
 EnergyBudget Simulation::energy() const {

@@ -27,6 +27,13 @@ struct SimulationSettings {
     double dx = 0;             // initial particle spacing
     double courant = 0.2;      // acoustic CFL: dt <= courant h / (c_max + v_max)
     double forceFactor = 0.25; // force criterion: dt <= forceFactor sqrt(h / a_max)
+    // The density diffusion's own limit, dt <= diffusionFactor h / (delta c0): the term
+    // diffuses rho with coefficient delta h c0, explicitly. Measured on the dam break (dx
+    // 0.04 m, to 0.4 s, the step at its acoustic limit): Wendland C2 at h = 2 dx and 1.3 dx
+    // and the cubic spline at 1.3 dx ran at delta x Courant = 0.3 and blew up at 0.4 (the
+    // quintic spline at 0.4 and 0.6); 0.25 keeps off that edge, and binds only where
+    // delta x maxCourant exceeds it (the tutorials: 0.1 at most, so their steps are as before).
+    double diffusionFactor = 0.25;
 };
 
 struct EnergyBudget {
@@ -133,8 +140,11 @@ public:
     void setMaxAcceleration(double a) { maxAcc_ = a; }
     // The fluid particle with the largest acceleration: id, position, speed, for messages.
     std::string describeMostAccelerated() const;
-    // The largest stable step for the current state (acoustic and force criteria).
+    // The largest stable step for the current state (acoustic, force and, with density
+    // diffusion, the diffusion's criteria).
     double stableTimeStep() const;
+    // The density diffusion's limit on the step (1e300 without diffusion).
+    double diffusionTimeStep() const;
 
     const Particles& particles() const { return pa_; }
     const SimulationSettings& settings() const { return settings_; }

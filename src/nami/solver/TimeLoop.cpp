@@ -246,8 +246,13 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
         std::printf("Fluid     : rho0 %g, c0 %g m/s, gamma %g, g (%g %g)\n", fluid.rho0, fluid.c0,
                     fluid.gamma, fluid.g.x, fluid.g.z);
         std::printf("Scheme    : %s\n", s.scheme.describe().c_str());
-        char stepping[160];
-        if (ctl.adjustTimeStep)
+        char stepping[240];
+        if (ctl.adjustTimeStep && sim.diffusionTimeStep() < 1e300)
+            std::snprintf(stepping, sizeof stepping,
+                          "adjustable step (maxCourant %g, force factor %g, density diffusion "
+                          "at most %.3g s, minDeltaT %.3g s)",
+                          ctl.maxCourant, s.forceFactor, sim.diffusionTimeStep(), minDeltaT);
+        else if (ctl.adjustTimeStep)
             std::snprintf(stepping, sizeof stepping,
                           "adjustable step (maxCourant %g, force factor %g, minDeltaT %.3g s)",
                           ctl.maxCourant, s.forceFactor, minDeltaT);
@@ -405,7 +410,8 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
             if (!warnedFixedDt && ctl.deltaT > 1.5 * stable) {
                 std::fprintf(stderr,
                              "Warning: fixed deltaT %g s exceeds 1.5x the stable step %g s "
-                             "(Courant %g); the run may blow up\n",
+                             "(Courant %g, or the density diffusion's limit); the run may "
+                             "blow up\n",
                              ctl.deltaT, stable, ctl.maxCourant);
                 warnedFixedDt = true;
             }
