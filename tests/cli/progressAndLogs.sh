@@ -33,6 +33,20 @@ waveSPH -quiet > log.quiet 2>&1 || bad "waveSPH -quiet failed"
 ! grep -q '^Time = \|^Case ' log.quiet && grep -q '^End: ' log.quiet && ok || bad "-quiet still prints progress or lacks the summary"
 waveSPH -verbose > log.verbose 2>&1 || bad "waveSPH -verbose failed"
 grep -q '^    energy: kinetic' log.verbose && ok || bad "-verbose lacks the energy lines"
+# Two slips the solver tells of on stderr (and runs on): dx changed in the geometry without
+# particleGen run again (it would go on at the old spacing without a word), and a restart
+# whose endTime is not after the newest time folder (it ran no step and said nothing).
+cp constant/geometryDict geometryDict.kept
+sed -i 's/^dx .*/dx          0.02;/' constant/geometryDict
+waveSPH -quiet > log.dx 2> err.dx && ok || bad "waveSPH with another dx in the geometry failed"
+grep -q "^Warning: constant/geometryDict:15: keyword 'dx' is 0.02 m, but the particles of ./0/particles.vtu are 0.05 m apart (from their mass): the run goes on at 0.05 m; run particleGen again for 0.02 m$" err.dx &&
+    [ "$(grep -c . err.dx)" = 1 ] && ok || bad "no warning of the geometry's other dx: $(cat err.dx)"
+cp geometryDict.kept constant/geometryDict
+sed -i 's/^startFrom .*/startFrom latestTime;/; s/^endTime .*/endTime         0.5;/' system/controlDict
+waveSPH -quiet > log.done 2> err.done && ok || bad "waveSPH past its endTime failed"
+grep -q "^Warning: system/controlDict:17: keyword 'endTime' 0.5 s is not after the time the run starts from, 1 s (./1, startFrom latestTime): nothing to run; raise endTime to go on$" err.done &&
+    grep -q '^End: 0 steps' log.done && ok || bad "no word of nothing to run: $(cat err.done; grep '^End' log.done)"
+sed -i 's/^startFrom .*/startFrom       startTime;/; s/^endTime .*/endTime         1;/' system/controlDict
 
 for app in sampleGauges countOvertopping; do
     args=""; [ $app = countOvertopping ] && args="-line 0.9"

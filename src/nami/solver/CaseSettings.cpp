@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace nami {
@@ -31,13 +32,14 @@ CaseDictionaries readCaseDictionaries(const std::string& caseDir) {
 
 ControlSettings readControlSettings(const Dictionary& d) {
     d.checkKeywords({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT",
-                     "adjustTimeStep", "maxCourant", "maxDeltaT", "minDeltaT", "writeInterval", "logInterval",
-                     "removeStraySplash", "functions"});
+                     "adjustTimeStep", "maxCourant", "maxDeltaT", "minDeltaT", "writeInterval",
+                     "logInterval", "removeStraySplash", "functions"});
     ControlSettings c;
     c.startFrom = d.getChoiceOrDefault("startFrom", {"startTime", "latestTime"}, "startTime");
     c.startTime = d.getNonNegativeOrDefault("startTime", 0.0);
     // writeNow, noWriteNow and nextWrite are edited in while the run goes on (StopRequests).
-    c.stopAt = d.getChoiceOrDefault("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
+    c.stopAt = d.getChoiceOrDefault("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"},
+                                    "endTime");
     c.endTime = d.getPositive("endTime");
     if (c.endTime <= c.startTime) d.fail("endTime", "must be after startTime");
     c.adjustTimeStep = d.getOrDefault<bool>("adjustTimeStep", true);
@@ -103,6 +105,27 @@ double spacingFromMass(const Particles& pa, double rho0) {
     for (std::size_t i = 0; i < pa.size(); ++i)
         return std::sqrt(pa.m[i] / rho0);
     return 0;
+}
+
+void warnOfAnotherGeometrySpacing(const std::string& caseDir, double dx,
+                                  const std::string& particleFile) {
+    const std::string rel = "constant/geometryDict";
+    if (!std::filesystem::exists(caseDir + "/" + rel)) return;
+    try {
+        const auto geometry = readDictionary(caseDir + "/" + rel, rel);
+        const Entry* e = geometry->findEntry("dx");
+        if (!e) return;
+        const double wanted = geometry->get<double>("dx");
+        if (std::abs(wanted - dx) <= 1e-4 * dx) return;
+        char what[320];
+        std::snprintf(what, sizeof what,
+                      "keyword 'dx' is %g m, but the particles of %s are %g m apart (from "
+                      "their mass): the run goes on at %g m; run particleGen again for %g m",
+                      wanted, particleFile.c_str(), dx, dx, wanted);
+        std::fprintf(stderr, "Warning: %s\n", located(*e->file, e->line, what).c_str());
+    } catch (const std::exception&) {
+        // (the solver does not read the geometry: particleGen reports what is wrong with it)
+    }
 }
 
 double waterDepth(const Particles& pa, double dx) {

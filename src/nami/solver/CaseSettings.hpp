@@ -60,6 +60,11 @@ MeasurementContext readMeasurementContext(const std::string& caseDir);
 
 // Initial particle spacing from the fluid particles' mass: m = rho0 dx^2.
 double spacingFromMass(const Particles& pa, double rho0);
+// A warning on stderr when constant/geometryDict's dx is not the spacing 'dx' of the
+// particles the run starts from (dx changed, particleGen not run again: the run would go
+// on at the old resolution without a word). Nothing without a geometryDict or its dx.
+void warnOfAnotherGeometrySpacing(const std::string& caseDir, double dx,
+                                  const std::string& particleFile);
 // Height of the water column (max z - min z + dx) of the fluid particles.
 double waterDepth(const Particles& pa, double dx);
 // z of the still surface: the top fluid particles' z + dx/2.

@@ -186,11 +186,20 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     s.eos = TaitEos(fluid.rho0, fluid.c0, fluid.gamma);
     s.g = fluid.g;
     s.dx = spacingFromMass(ref, fluid.rho0);
+    warnOfAnotherGeometrySpacing(caseDir, s.dx, initialFromZero.size() ? initialPath : startPath);
     s.scheme = readSchemeSettings(*dicts.sphSchemes, s.dx);
     s.courant = ctl.maxCourant;
 
     const double t0 = restart ? info.time : ctl.startTime;
     long step = restart ? info.step : 0;
+    if (const Entry* e = dicts.controlDict->findEntry("endTime"); restart && t0 >= ctl.endTime) {
+        char what[320]; // (a finished case run again, or endTime lowered since)
+        std::snprintf(what, sizeof what,
+                      "keyword 'endTime' %g s is not after the time the run starts from, %g s "
+                      "(%s, startFrom latestTime): nothing to run; raise endTime to go on",
+                      ctl.endTime, t0, startDir.c_str());
+        std::fprintf(stderr, "Warning: %s\n", located(*e->file, e->line, what).c_str());
+    }
     const double depth = waterDepth(ref, s.dx);
     const Particles* paddleReference = initialFromZero.size() ? &initialFromZero : nullptr;
 
