@@ -46,7 +46,13 @@ sed -i 's/^startFrom .*/startFrom latestTime;/; s/^endTime .*/endTime         0.
 waveSPH -quiet > log.done 2> err.done && ok || bad "waveSPH past its endTime failed"
 grep -q "^Warning: system/controlDict:17: keyword 'endTime' 0.5 s is not after the time the run starts from, 1 s (./1, startFrom latestTime): nothing to run; raise endTime to go on$" err.done &&
     grep -q '^End: 0 steps' log.done && ok || bad "no word of nothing to run: $(cat err.done; grep '^End' log.done)"
-sed -i 's/^startFrom .*/startFrom       startTime;/; s/^endTime .*/endTime         1;/' system/controlDict
+sed -i 's/^startFrom .*/startFrom       startTime;/' system/controlDict
+# A shorter run from the start over an earlier one's folders: those it does not reach stay.
+waveSPH -quiet > log.short 2> err.short && ok || bad "the shorter run failed"
+grep -q "^Warning: time folders of an earlier run lie after endTime 0.5 s (up to 1/): this run does not reach them" err.short &&
+    [ "$(grep -c . err.short)" = 1 ] && ok || bad "no word of the earlier run's folders: $(cat err.short)"
+sed -i 's/^endTime .*/endTime         1;/' system/controlDict
+waveSPH -quiet > log.again 2> err.again && [ ! -s err.again ] && ok || bad "a rerun over the same times warns: $(cat err.again)"
 
 for app in sampleGauges countOvertopping; do
     args=""; [ $app = countOvertopping ] && args="-line 0.9"

@@ -93,11 +93,23 @@ sed -i 's/^endTime .*/endTime         0.2;/; s/^startFrom .*/startFrom       lat
 [ "$(md5sum "$run/0.1/particles.vtu" "$origin")" = "$before" ] && [ ! -d "$run/0.2" ] && ok \
     || bad "badOrigin: the failed restart changed the case"
 
+# Waits until the run's progress lines have passed t = 0.1 s of its 0.5 (a fixed sleep of
+# 0.8 s lost the race once the whole run took 0.75 s on an idle machine).
+pastFirstTenth() { # log pid
+    local k
+    for k in $(seq 1 600); do
+        grep -qE '^Time = 0\.[1-4]' "$1" 2>/dev/null && return 0
+        kill -0 "$2" 2>/dev/null || return 1
+        sleep 0.05
+    done
+    return 1
+}
+
 # 2. Signals: stop mid-run, complete folder, exit code; then restart.
 for sig in INT TERM; do
     run="$work/sig$sig"; cp -r "$base" "$run"
     (cd "$run" && exec waveSPH > log 2>&1) & pid=$!
-    sleep 0.8; kill -$sig $pid; wait $pid; rc=$?
+    pastFirstTenth "$run/log" $pid; kill -$sig $pid; wait $pid; rc=$?
     want=$([ $sig = INT ] && echo 130 || echo 143)
     [ "$rc" = "$want" ] && ok || bad "SIG$sig: exit code $rc, want $want"
     last=$(ls "$run" | grep -E '^[0-9.]+$' | sort -g | tail -1)
@@ -109,7 +121,7 @@ done
 # 3. stopAt writeNow edited in.
 run="$work/writeNow"; cp -r "$base" "$run"
 (cd "$run" && exec waveSPH > log 2>&1) & pid=$!
-sleep 0.8; sed -i 's/^stopAt .*/stopAt          writeNow;/' "$run/system/controlDict"
+pastFirstTenth "$run/log" $pid; sed -i 's/^stopAt .*/stopAt          writeNow;/' "$run/system/controlDict"
 grep -q '^stopAt' "$run/system/controlDict" || sed -i 's/^endTime /stopAt          writeNow;\nendTime /' "$run/system/controlDict"
 wait $pid; rc=$?
 last=$(ls "$run" | grep -E '^[0-9.]+$' | sort -g | tail -1)

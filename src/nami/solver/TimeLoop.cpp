@@ -141,11 +141,15 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     const std::string initialDir = caseDir + "/" + timeName(ctl.startTime);
     const std::string initialPath = initialDir + "/particles.vtu";
     std::string startDir = initialDir;
-    if (ctl.startFrom == "latestTime") {
-        auto times = listTimeDirectories(caseDir, "particles.vtu");
-        if (!times.empty() && times.back().time > ctl.startTime + 1e-9)
-            startDir = caseDir + "/" + times.back().name;
-    }
+    const auto times = listTimeDirectories(caseDir, "particles.vtu");
+    const bool later = !times.empty() && times.back().time > ctl.startTime + 1e-9;
+    if (ctl.startFrom == "latestTime" && later) startDir = caseDir + "/" + times.back().name;
+    if (ctl.startFrom != "latestTime" && times.size() && times.back().time > ctl.endTime + 1e-9)
+        std::fprintf(stderr, // (never removed here: they are the user's)
+                     "Warning: time folders of an earlier run lie after endTime %g s (up to "
+                     "%s/): this run does not reach them, they stay, and in particles.pvd; "
+                     "remove them first (the case's Allclean) for this run's results alone\n",
+                     ctl.endTime, times.back().name.c_str());
     const bool restart = startDir != initialDir;
     const std::string startPath = startDir + "/particles.vtu";
     if (!std::filesystem::exists(startPath))
