@@ -67,6 +67,11 @@ add_test(NAME cli.brokenCases
 add_test(NAME cli.gaugeNearPaddle
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/gaugeNearPaddle.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
 
+# A wavemaker's depth unlike the water's at the paddle, waves too short or too low for the
+# particles: warnings naming file, line and keyword, the run going on.
+add_test(NAME cli.wavemakerWarnings
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/wavemakerWarnings.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})
+
 # Blow-up, escape through a wall and time-step collapse stop the run cleanly (issue #7).
 add_test(NAME cli.instabilityStops
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/instabilityStops.sh $<TARGET_FILE_DIR:waveSPH> ${PROJECT_SOURCE_DIR})

@@ -4,16 +4,68 @@
 #include "nami/boundaries/DampingZone.hpp"
 #include "nami/boundaries/PaddleMotion.hpp"
 #include "nami/boundaries/VolumeCompensation.hpp"
+#include "nami/core/InputError.hpp"
 #include "nami/dictionary/DictionaryReader.hpp"
 #include "nami/kernels/Kernels.hpp"
+#include "nami/physics/LinearWaves.hpp"
 #include "nami/solver/RestartState.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
 namespace nami {
+
+namespace {
+void warn(const Dictionary& d, const std::string& keyword, const std::string& what) {
+    const Entry* e = d.findEntry(keyword);
+    std::fprintf(stderr, "Warning: %s\n", located(*e->file, e->line, what).c_str());
+}
+
+// What a paddle given the wrong depth, or waves the particles cannot carry, would make of
+// the run without a word: said at its start (the run goes on).
+void warnOfTheWaves(const Dictionary& wm, const Particles& pa, double face, double dx) {
+    // The water at the paddle: the fluid within 10 dx of its face.
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        if (pa.isFluid(i) && pa.x[i] < face + 10 * dx)
+            lo = std::min(lo, pa.z[i]), hi = std::max(hi, pa.z[i]);
+    const double water = hi >= lo ? hi - lo + dx : 0;
+    char what[320];
+    if (wm.found("depth") && water > 0) {
+        const double given = wm.get<double>("depth");
+        if (std::abs(given - water) > std::max(dx, 0.02 * water)) {
+            std::snprintf(what, sizeof what,
+                          "keyword 'depth' %g m is not the water's depth at the paddle, %g m "
+                          "(its fluid particles): the paddle's motion is made for %g m",
+                          given, water, given);
+            warn(wm, "depth", what);
+        }
+    }
+    if (wm.getOrDefault<std::string>("type", "") != "regular") return;
+    const double H = wm.get<double>("waveHeight"), T = wm.get<double>("wavePeriod");
+    const double h = wm.getOrDefault<double>("depth", water);
+    if (!(h > 0)) return;
+    const double L = 2 * M_PI / waveNumber(2 * M_PI / T, h);
+    if (L < 10 * dx) {
+        std::snprintf(what, sizeof what,
+                      "keyword 'wavePeriod' %g s makes waves %.3g m long, %.2g dx: too short "
+                      "for the particles to carry (10 dx at the very least)",
+                      T, L, L / dx);
+        warn(wm, "wavePeriod", what);
+    }
+    if (H < dx) {
+        std::snprintf(what, sizeof what,
+                      "keyword 'waveHeight' %g m is %.2g dx, less than one particle "
+                      "spacing: the particles hardly resolve it (SPH wave flumes commonly "
+                      "use ten or more per height)",
+                      H, H / dx);
+        warn(wm, "waveHeight", what);
+    }
+}
+} // namespace
 
 std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, double depth,
                                 const ControlSettings& ctl, const Particles* reference,
@@ -35,6 +87,7 @@ std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, dou
             if (pa.type[i] == int(ParticleType::Paddle)) face = std::max(face, pa.x[i]);
             if (!pa.isFluid(i)) bedStart = std::min(bedStart, pa.x[i]);
         }
+        if (!saved) warnOfTheWaves(*wm, reference ? *reference : pa, face, sim.settings().dx);
         double lo, hi;
         motion->range(ctl.startTime, ctl.endTime, lo, hi);
         const double room =
