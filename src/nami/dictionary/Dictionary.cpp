@@ -4,6 +4,7 @@
 #include "nami/dictionary/Lexer.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 namespace nami {
@@ -52,6 +53,13 @@ void Dictionary::fail(const std::string& keyword, const std::string& message) co
     const std::string& f = e ? *e->file : file();
     const int l = e ? e->line : line_;
     throw InputError(located(f, l, "keyword '" + keyword + "' " + message));
+}
+
+void Dictionary::warn(const std::string& keyword, const std::string& message) const {
+    const Entry* e = findEntry(keyword);
+    const std::string where =
+        located(e ? *e->file : file(), e ? e->line : line_, "keyword '" + keyword + "' " + message);
+    std::fprintf(stderr, "Warning: %s\n", where.c_str());
 }
 
 void Dictionary::failMissing(const std::string& keyword, const std::string& expects) const {

@@ -71,6 +71,9 @@ public:
     // Errors for the code that interprets entries: "file:line: keyword 'k': message".
     [[noreturn]] void fail(const std::string& keyword, const std::string& message) const;
     [[noreturn]] void failMissing(const std::string& keyword, const std::string& expects) const;
+    // The same words as a warning on stderr, for what the run can go on with:
+    // "Warning: file:line: keyword 'k' message".
+    void warn(const std::string& keyword, const std::string& message) const;
 
     // Building (the reader, and code that writes dictionaries).
     Entry& add(std::unique_ptr<Entry> entry); // throws on a duplicate keyword

@@ -34,14 +34,13 @@ public:
         from_ = d.getOrDefault<double>("averageFrom", ctx.startTime);
         to_ = d.getOrDefault<double>("averageTo", 1e300);
         if (to_ <= from_) d.fail("averageTo", "must be after averageFrom");
-        if (const Entry* e = d.findEntry("averageFrom"); e && from_ >= ctx.endTime) {
+        if (d.found("averageFrom") && from_ >= ctx.endTime) {
             // (a run shortened by hand: said at its start, not only in its last line)
             char what[160];
             std::snprintf(what, sizeof what,
-                          "keyword 'averageFrom' %g s is not before endTime %g s: no mean "
-                          "discharge will come of it",
+                          "%g s is not before endTime %g s: no mean discharge will come of it",
                           from_, ctx.endTime);
-            std::fprintf(stderr, "Warning: %s\n", located(*e->file, e->line, what).c_str());
+            d.warn("averageFrom", what);
         }
         table_.comment(
             "Overtopping through the control line x = " + std::to_string(counter_.xLine()) +

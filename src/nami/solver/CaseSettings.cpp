@@ -113,16 +113,15 @@ void warnOfAnotherGeometrySpacing(const std::string& caseDir, double dx,
     if (!std::filesystem::exists(caseDir + "/" + rel)) return;
     try {
         const auto geometry = readDictionary(caseDir + "/" + rel, rel);
-        const Entry* e = geometry->findEntry("dx");
-        if (!e) return;
+        if (!geometry->found("dx")) return;
         const double wanted = geometry->get<double>("dx");
         if (std::abs(wanted - dx) <= 1e-4 * dx) return;
         char what[320];
         std::snprintf(what, sizeof what,
-                      "keyword 'dx' is %g m, but the particles of %s are %g m apart (from "
-                      "their mass): the run goes on at %g m; run particleGen again for %g m",
+                      "is %g m, but the particles of %s are %g m apart (from their mass): the "
+                      "run goes on at %g m; run particleGen again for %g m",
                       wanted, particleFile.c_str(), dx, dx, wanted);
-        std::fprintf(stderr, "Warning: %s\n", located(*e->file, e->line, what).c_str());
+        geometry->warn("dx", what);
     } catch (const std::exception&) {
         // (the solver does not read the geometry: particleGen reports what is wrong with it)
     }

@@ -196,13 +196,13 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
 
     const double t0 = restart ? info.time : ctl.startTime;
     long step = restart ? info.step : 0;
-    if (const Entry* e = dicts.controlDict->findEntry("endTime"); restart && t0 >= ctl.endTime) {
+    if (restart && t0 >= ctl.endTime) {
         char what[320]; // (a finished case run again, or endTime lowered since)
         std::snprintf(what, sizeof what,
-                      "keyword 'endTime' %g s is not after the time the run starts from, %g s "
-                      "(%s, startFrom latestTime): nothing to run; raise endTime to go on",
+                      "%g s is not after the time the run starts from, %g s (%s, startFrom "
+                      "latestTime): nothing to run; raise endTime to go on",
                       ctl.endTime, t0, startDir.c_str());
-        std::fprintf(stderr, "Warning: %s\n", located(*e->file, e->line, what).c_str());
+        dicts.controlDict->warn("endTime", what);
     }
     const double depth = waterDepth(ref, s.dx);
     const Particles* paddleReference = initialFromZero.size() ? &initialFromZero : nullptr;

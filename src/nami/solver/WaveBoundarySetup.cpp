@@ -4,7 +4,6 @@
 #include "nami/boundaries/DampingZone.hpp"
 #include "nami/boundaries/PaddleMotion.hpp"
 #include "nami/boundaries/VolumeCompensation.hpp"
-#include "nami/core/InputError.hpp"
 #include "nami/dictionary/DictionaryReader.hpp"
 #include "nami/kernels/Kernels.hpp"
 #include "nami/physics/LinearWaves.hpp"
@@ -19,11 +18,6 @@
 namespace nami {
 
 namespace {
-void warn(const Dictionary& d, const std::string& keyword, const std::string& what) {
-    const Entry* e = d.findEntry(keyword);
-    std::fprintf(stderr, "Warning: %s\n", located(*e->file, e->line, what).c_str());
-}
-
 // What a paddle given the wrong depth, or waves the particles cannot carry, would make of
 // the run without a word: said at its start (the run goes on).
 void warnOfTheWaves(const Dictionary& wm, const Particles& pa, double face, double dx) {
@@ -38,10 +32,10 @@ void warnOfTheWaves(const Dictionary& wm, const Particles& pa, double face, doub
         const double given = wm.get<double>("depth");
         if (std::abs(given - water) > std::max(dx, 0.02 * water)) {
             std::snprintf(what, sizeof what,
-                          "keyword 'depth' %g m is not the water's depth at the paddle, %g m "
+                          "%g m is not the water's depth at the paddle, %g m "
                           "(its fluid particles): the paddle's motion is made for %g m",
                           given, water, given);
-            warn(wm, "depth", what);
+            wm.warn("depth", what);
         }
     }
     if (wm.getOrDefault<std::string>("type", "") != "regular") return;
@@ -51,18 +45,18 @@ void warnOfTheWaves(const Dictionary& wm, const Particles& pa, double face, doub
     const double L = 2 * M_PI / waveNumber(2 * M_PI / T, h);
     if (L < 10 * dx) {
         std::snprintf(what, sizeof what,
-                      "keyword 'wavePeriod' %g s makes waves %.3g m long, %.2g dx: too short "
+                      "%g s makes waves %.3g m long, %.2g dx: too short "
                       "for the particles to carry (10 dx at the very least)",
                       T, L, L / dx);
-        warn(wm, "wavePeriod", what);
+        wm.warn("wavePeriod", what);
     }
     if (H < dx) {
         std::snprintf(what, sizeof what,
-                      "keyword 'waveHeight' %g m is %.2g dx, less than one particle "
+                      "%g m is %.2g dx, less than one particle "
                       "spacing: the particles hardly resolve it (SPH wave flumes commonly "
                       "use ten or more per height)",
                       H, H / dx);
-        warn(wm, "waveHeight", what);
+        wm.warn("waveHeight", what);
     }
 }
 } // namespace
