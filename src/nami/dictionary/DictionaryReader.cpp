@@ -32,6 +32,12 @@ public:
                                          includedFrom ? includedFrom->line : 0,
                                          "#include loop: '" + display + "' includes itself"));
         std::ifstream in(path);
+        if (fs::is_directory(path, ec)) { // (an ifstream opens a folder and reads it as empty)
+            if (includedFrom)
+                throw InputError(located(includedFrom->fileName(), includedFrom->line,
+                                         "included '" + display + "' is a folder, not a file"));
+            throw InputError(display + ": is a folder, not a dictionary file");
+        }
         if (!in) {
             if (includedFrom)
                 throw InputError(located(includedFrom->fileName(), includedFrom->line,
