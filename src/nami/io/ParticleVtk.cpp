@@ -15,6 +15,7 @@
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -148,6 +149,25 @@ Particles readParticlesVtu(const std::string& path, ParticleFileInfo* info) {
         pa.m[i] = mass->GetTuple1(i);
         pa.type[i] = int(type->GetTuple1(i));
         pa.id[i] = std::int64_t(id->GetTuple1(i));
+    }
+    // A state the solver would not have written (it stops before a non-finite value): said
+    // here, with the particle, not as an instability at the first step.
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        const char* bad = nullptr;
+        if (!std::isfinite(pa.x[i]) || !std::isfinite(pa.z[i]))
+            bad = "a non-finite position";
+        else if (!std::isfinite(pa.vx[i]) || !std::isfinite(pa.vz[i]))
+            bad = "a non-finite velocity";
+        else if (!std::isfinite(pa.p[i]))
+            bad = "a non-finite pressure";
+        else if (!(pa.rho[i] > 0) || !std::isfinite(pa.rho[i]))
+            bad = "a density that is not a positive number";
+        else if (!(pa.m[i] > 0) || !std::isfinite(pa.m[i]))
+            bad = "a mass that is not a positive number";
+        else if (pa.type[i] < int(ParticleType::Fluid) || pa.type[i] > int(ParticleType::Paddle))
+            bad = "a type other than 0 (fluid), 1 (wall), 2 (paddle)";
+        if (bad)
+            throw InputError(path + ": particle id " + std::to_string(pa.id[i]) + " holds " + bad);
     }
     if (info) {
         *info = ParticleFileInfo{};
