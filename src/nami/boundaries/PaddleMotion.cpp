@@ -118,6 +118,8 @@ public:
         period_ = fp > 0 ? 1 / fp : 0;
     }
     double period() const override { return period_; }
+    double recordStart() const override { return x_.front(); }
+    double recordEnd() const override { return x_.back(); }
     double displacement(double t) const override { return x_(t); }
     double targetElevation(double t) const override { return eta_(t); }
     std::string describe() const override {

@@ -46,6 +46,10 @@ public:
     virtual double period() const = 0;
     // True when the motion repeats with that period (regular waves).
     virtual bool periodic() const { return false; }
+    // The times a recorded motion covers (before and after them the paddle stands where
+    // the record begins / ends); all time for a motion of its own (regular waves).
+    virtual double recordStart() const { return -1e300; }
+    virtual double recordEnd() const { return 1e300; }
     double velocity(double t) const;
     double acceleration(double t) const;
     // Smallest and largest X over [t0, t1] (sampled every 1e-3 s), for checks.

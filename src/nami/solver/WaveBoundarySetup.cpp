@@ -81,7 +81,6 @@ std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, dou
             if (pa.type[i] == int(ParticleType::Paddle)) face = std::max(face, pa.x[i]);
             if (!pa.isFluid(i)) bedStart = std::min(bedStart, pa.x[i]);
         }
-        if (!saved) warnOfTheWaves(*wm, reference ? *reference : pa, face, sim.settings().dx);
         double lo, hi;
         motion->range(ctl.startTime, ctl.endTime, lo, hi);
         const double room =
@@ -120,6 +119,19 @@ std::string setUpWaveBoundaries(const std::string& caseDir, Simulation& sim, dou
             if (const Dictionary* st = state ? state->findDict("volumeCompensation") : nullptr)
                 compensation->restoreState(*st);
             text += "Volume    : " + compensation->describe() + "\n";
+        }
+        if (!saved) { // (once every check has passed: a warning is not followed by an error)
+            warnOfTheWaves(*wm, still, face, dx);
+            if (motion->recordEnd() < ctl.endTime) {
+                // (a paddle stopped dead from full speed sends a wave of its own)
+                char what[240];
+                std::snprintf(what, sizeof what,
+                              "names a record that ends at %g s, before endTime %g s: the paddle "
+                              "stands still from then on (at %.4g m/s there)",
+                              motion->recordEnd(), ctl.endTime,
+                              motion->velocity(motion->recordEnd() - 1e-3));
+                wm->warn("file", what);
+            }
         }
         sim.setPaddle(motion, reference, ctl.startTime, std::move(absorber),
                       std::move(compensation));
