@@ -193,6 +193,15 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
     warnOfAnotherGeometrySpacing(caseDir, s.dx, initialFromZero.size() ? initialPath : startPath);
     s.scheme = readSchemeSettings(*dicts.sphSchemes, s.dx);
     s.courant = ctl.maxCourant;
+    if (const double step = ctl.maxCourant * s.scheme.h / fluid.c0;
+        ctl.adjustTimeStep && ctl.writeInterval < 0.5 * step) { // (it crawled at 1e-9 s steps)
+        char what[240];
+        std::snprintf(what, sizeof what,
+                      "%g s is below half the time step (about %.3g s, maxCourant h / c0): the "
+                      "step would be cut to land on every write, a folder each",
+                      ctl.writeInterval, step);
+        dicts.controlDict->fail("writeInterval", what);
+    }
 
     const double t0 = restart ? info.time : ctl.startTime;
     long step = restart ? info.step : 0;
