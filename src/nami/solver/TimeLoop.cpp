@@ -252,6 +252,13 @@ RunSummary runCase(const std::string& caseDir, const RunOptions& opt) {
             f->restoreState(*st);
     const double minDeltaT = ctl.minDeltaT > 0 ? ctl.minDeltaT
                                                : 1e-3 * ctl.maxCourant * s.scheme.h / fluid.c0;
+    if (ctl.adjustTimeStep && ctl.maxDeltaT < minDeltaT) { // (a run of 1e9-fold more steps)
+        char what[200];
+        std::snprintf(what, sizeof what, "%g s is below minDeltaT %.3g s%s", ctl.maxDeltaT,
+                      minDeltaT,
+                      ctl.minDeltaT > 0 ? "" : " (its default, 1/1000 of maxCourant h / c0)");
+        dicts.controlDict->fail("maxDeltaT", what);
+    }
 
     const std::size_t nFluid = sim.particles().count(ParticleType::Fluid);
     std::size_t nAll = sim.particles().size();
