@@ -118,7 +118,6 @@ public:
         period_ = fp > 0 ? 1 / fp : 0;
     }
     double period() const override { return period_; }
-    double recordStart() const override { return x_.front(); }
     double recordEnd() const override { return x_.back(); }
     double displacement(double t) const override { return x_(t); }
     double targetElevation(double t) const override { return eta_(t); }

@@ -46,9 +46,8 @@ public:
     virtual double period() const = 0;
     // True when the motion repeats with that period (regular waves).
     virtual bool periodic() const { return false; }
-    // The times a recorded motion covers (before and after them the paddle stands where
-    // the record begins / ends); all time for a motion of its own (regular waves).
-    virtual double recordStart() const { return -1e300; }
+    // Where a recorded motion ends (after it the paddle stands where the record ends);
+    // never for a motion of its own (regular waves).
     virtual double recordEnd() const { return 1e300; }
     double velocity(double t) const;
     double acceleration(double t) const;

@@ -6,7 +6,6 @@
 //   overtopping { type overtopping; interval 0.01; line 5.3; averageFrom 10; averageTo 30;
 //                 collectBeyond 5.3; }   (default: the line, so counted water cannot return
 //                 and countOvertopping reproduces the count exactly from the snapshots)
-#include "nami/core/InputError.hpp"
 #include "nami/io/TableFile.hpp"
 #include "nami/measurement/OvertoppingCounter.hpp"
 #include "nami/solver/FunctionObject.hpp"
